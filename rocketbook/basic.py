@@ -63,11 +63,22 @@ BASIC semantics kept (and why)
   as after CONT.  Line 150 (screen set-up) and the PRINT of headers have no numerical effect.
 - BASIC variables start at 0 (``I`` in ``X(I)=X`` on the first pass).
 
-Cross-check: the repaired listings (Japanese strings replaced by ASCII, line 150 and the STOPs
-removed) were run once in PC-BASIC 2.0.8, an emulator of the GW-BASIC family that computes in
-Microsoft-binary-format single precision: every row the two programs print (1365 for WROCKET,
-409 for GROCKET) and both apex lines agreed with the port's printout to within one unit of the
-last printed digit.  (A one-off check; PC-BASIC is not a dependency of the book.)
+Cross-check: ``tests/test_pcbasic.py`` runs the repaired listings at their defaults in PC-BASIC
+2.0.8 (PyPI ``pcbasic``, needed only by that test), an emulator of the GW-BASIC family, which
+computes in Microsoft-binary-format single precision: :func:`run_in_pcbasic` runs the listing as
+:func:`pcbasic_listing` makes it (comments, the Japanese text and line 150 removed, PRINT to a
+file, each STOP continued with CONT).  The test compares every field of every printed row with
+the port's printout.  Every table has the same number of rows in both (WROCKET: 884 in pass 1,
+441 in pass 2, the apex line, 40 in the coast; GROCKET: 273, 136, the apex line), and the apex
+lines and WROCKET's coast agree digit for digit.  Rows with every field identical: WROCKET 871
+of 884 and 428 of 441, GROCKET 215 of 273 and 135 of 136.  Every other field differs by one
+unit of the last printed digit, for one of two reasons.  The arithmetic: 10 fields of
+WROCKET's pass 1 (P 9 times, A once) and 58 P fields of GROCKET's pass 1, whose ``P=######``
+prints 6 of single precision's ~7 digits (printed exactly with MKS$, GROCKET's P in PC-BASIC
+was 0 to 37 float32 ulps below the port's).  The printing: PC-BASIC's PRINT USING prints a
+number smaller than one unit of the field's last digit as 0 (``PRINT USING "#.###";.0006``
+gives 0.000, the port 0.001): WROCKET's t 4 times and XR 12 times, GROCKET's XR once.  The test
+bounds the count of one-unit fields in each table; it takes about 25 s.
 
 Overrides are the programs' variable names in lowercase; the defaults are the listings' values.
 Literal constants inside formulas (9.8, 19.6, 300, .4, 8.31, 2.5, .528, 100000!, 200, .0002) are
@@ -78,6 +89,7 @@ whatever ``pa`` is.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -86,7 +98,8 @@ from .flight import Event, Flight
 
 __all__ = ["wrocket", "grocket", "wrocket_run", "grocket_run", "wrocket_table", "grocket_table",
            "Run", "Printout", "Table", "BasicError", "print_using", "side_by_side", "WROCKET_BAS",
-           "GROCKET_BAS", "REPAIRS", "WROCKET_DEFAULTS", "GROCKET_DEFAULTS"]
+           "GROCKET_BAS", "REPAIRS", "WROCKET_DEFAULTS", "GROCKET_DEFAULTS", "pcbasic_listing",
+           "run_in_pcbasic"]
 
 WROCKET_DEFAULTS = dict(s=.00031 / 2, s1=.0064, p0=200000.0, pa=100000.0, m0=.06, l=.25, x0=.2,
                         h=1.4, row=1000.0, t0=300.0, dt=.0002, dim=5000, precision="single")
@@ -1173,3 +1186,121 @@ def side_by_side(program: str) -> list[tuple[str, str]]:
     for k in sorted(set(lines) - shown):
         out.append((lines[k], ""))
     return out
+
+
+# --- the cross-check in PC-BASIC ---------------------------------------------------------------
+
+_N88_SCREEN_SETUP = "CLS 3:SCREEN 3,0,0,1:CONSOLE 0,25,0,1"
+_PCBASIC_OUT = "OUT.TXT"
+_PCBASIC_MESSAGE = re.compile(r"^([A-Za-z][A-Za-z' ]*) in (\d+)\W*$")
+
+
+def _split_comment(code: str) -> tuple[str, str]:
+    """(statement, comment): the comment starts at the first ' outside a string literal."""
+    in_string = False
+    for k, c in enumerate(code):
+        if c == '"':
+            in_string = not in_string
+        elif c == "'" and not in_string:
+            return code[:k], code[k:]
+    return code, ""
+
+
+def pcbasic_listing(program: str) -> str:
+    """A repaired listing (``WROCKET_BAS``, ``GROCKET_BAS``) as PC-BASIC runs it.
+
+    PC-BASIC (PyPI ``pcbasic``) emulates GW-BASIC, another Microsoft BASIC, with single
+    precision in Microsoft binary format (4 bytes, a 24-bit mantissa as N88-BASIC's).  The
+    changes are mechanical and leave every numerical statement as it is:
+
+    - comments (from a ``'`` outside a string literal to the end of the line) are removed; a
+      line that is only a comment becomes ``REM``, so that every line number stays;
+    - non-ASCII characters inside string literals (the Japanese captions, and the words around
+      the numeric fields of the apex lines 620/920) are removed: GW-BASIC has no Japanese
+      character set.  The ``#``, ``.`` and ``%`` of every PRINT USING format are ASCII and
+      stay, so the numeric fields are the listing's (line 620 becomes
+      ``"###.## ###% ###.#m"``);
+    - the N88-only screen set-up of line 150 (``CLS 3:SCREEN 3,0,0,1:CONSOLE 0,25,0,1``)
+      becomes ``REM``: it has no numerical effect, and PC-BASIC stops at it (CONSOLE is a
+      Syntax error, ``SCREEN 3,0,0,1`` an Illegal function call);
+    - every ``PRINT`` becomes ``PRINT #1,`` and a line ``OPEN "O",#1,"OUT.TXT"`` is inserted
+      before the first line, because printing to the emulated screen is slow (WROCKET took
+      30 s against 15 s to a file) and the screen wraps at 80 columns: a WROCKET pass-1 row,
+      80 characters with the format's trailing space, would be followed by a blank line.
+
+    STOP stays (:func:`run_in_pcbasic` continues it with CONT, as the paper's reader would).
+    Anything else that is not ASCII raises ``ValueError``.
+    """
+    lines = []
+    for text in program.splitlines():
+        number, _, body = text.partition(" ")
+        if not number.isdigit():
+            raise ValueError(f"not a numbered BASIC line: {text!r}")
+        code = _split_comment(body)[0].strip()
+        if code == _N88_SCREEN_SETUP:
+            code = ""
+        # a split at '"' puts string literals at the odd indices (the last may be unclosed)
+        parts = code.split('"')
+        for k in range(len(parts)):
+            if k % 2:
+                parts[k] = "".join(c for c in parts[k] if c.isascii())
+            else:
+                if not parts[k].isascii():
+                    raise ValueError(f"non-ASCII code outside a string in line {number}")
+                parts[k] = re.sub(r"\bPRINT\b", "PRINT #1,", parts[k])
+        lines.append(f"{number} " + ('"'.join(parts) or "REM"))
+    if not lines:
+        raise ValueError("empty listing")
+    first = int(lines[0].split()[0])
+    if first == 0:
+        raise ValueError("no line number is free before the first line")
+    lines.insert(0, f'{first - 1} OPEN "O",#1,"{_PCBASIC_OUT}"')
+    return "\n".join(lines) + "\n"
+
+
+def run_in_pcbasic(program: str, workdir) -> str:
+    """Run a repaired listing in PC-BASIC, headless; returns what the program printed.
+
+    ``program`` is a repaired listing (``WROCKET_BAS``, ``GROCKET_BAS``), run as
+    :func:`pcbasic_listing` makes it, with the PC-BASIC Python API (package ``pcbasic``,
+    imported here so that this module does not need it).  ``workdir`` is an existing
+    directory; PC-BASIC's drive Z: is mapped to it and the printout is written there to
+    ``OUT.TXT``.  The return value is that file's text, with ``\\n`` line ends and without
+    the end-of-file byte \\x1a.
+
+    Where the program STOPs (the interpreter prints "Break in 630") the run continues with
+    CONT.  A message that does not stop the program ("Division by zero", in the GW-BASIC
+    family) is not returned; an error that stops it ("Illegal function call in 270", ...)
+    raises :class:`BasicError`.  The emulator is slow: at their defaults WROCKET took 14-16 s
+    and GROCKET 9 s where this was written.
+    """
+    import io
+    from pathlib import Path
+
+    import pcbasic
+
+    workdir = Path(workdir)
+    out = workdir / _PCBASIC_OUT
+    out.unlink(missing_ok=True)                 # a stale printout must not pass for this one
+    listing = pcbasic_listing(program)
+    with pcbasic.Session(output_streams=[io.BytesIO()], input_streams=[],
+                         devices={"Z": str(workdir)}, current_device="Z:") as session:
+        refused = session.execute(listing)      # entering lines prints only on an error
+        if refused.strip():
+            raise RuntimeError(f"PC-BASIC did not accept the listing: {refused.strip()}")
+        screen = session.execute("RUN")
+        for _ in range(100):                    # the listings have 1 or 2 STOPs
+            stops = [m.groups() for m in map(_PCBASIC_MESSAGE.match, screen.splitlines())
+                     if m]
+            errors = [(msg, line) for msg, line in stops if msg != "Break"]
+            if errors:
+                raise BasicError(errors[0][0], int(errors[0][1]), "in PC-BASIC")
+            if not stops:
+                break
+            screen = session.execute("CONT")
+        else:
+            raise RuntimeError("PC-BASIC: the program does not end")
+    if not out.is_file():
+        raise RuntimeError(f"PC-BASIC wrote no {_PCBASIC_OUT} in {workdir}")
+    text = out.read_bytes().rstrip(b"\x1a").decode("ascii")
+    return text.replace("\r\n", "\n")

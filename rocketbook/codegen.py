@@ -13,6 +13,14 @@ against the checked-in ``rocketbook/generated/<name>.py``: if they differ it rai
 drift check.  With the environment variable ``ROCKETBOOK_CODEGEN=write`` (what ``make codegen``
 sets) it writes the file instead.
 
+Derived expressions travel between chapters the same way.  ``emit()`` also writes (or checks)
+``rocketbook/generated/<name>_sympy.py``: every expression of the module, those behind its
+NumPy functions and those kept with :meth:`Module.keep` (results a later chapter builds on but
+that need no NumPy code), as ``sympy.srepr`` text.  A later chapter calls
+``codegen.load("water_jet")["exhaust_velocity"]`` and gets the very expression chapter 1
+proved, never a retyped one.  ``emit()`` refuses an expression that does not survive the round
+trip through that text unchanged (a ``Dummy`` symbol, say).
+
 Following pydy, :meth:`Module.add` refuses an expression with a free symbol that is not one of
 its arguments, and :meth:`Module.verify` evaluates the generated functions against an
 independent evaluation of the same expressions (mpmath, 30 digits) at sample points.
@@ -27,10 +35,12 @@ import importlib.util
 import keyword
 import os
 import re
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import sympy as sp
+from sympy.codegen import cfunctions
 from sympy.printing.numpy import NumPyPrinter
 
 GENERATED_DIR = Path(__file__).resolve().parent / "generated"
@@ -87,6 +97,16 @@ class Function:
         return "\n".join(lines) + "\n"
 
 
+@dataclass(frozen=True)
+class Kept:
+    """A verified expression stored for later chapters without NumPy code."""
+
+    name: str
+    expr: sp.Expr
+    eq: str | None
+    doc: str
+
+
 @dataclass
 class Module:
     """A generated module under construction; see the module docstring."""
@@ -95,6 +115,7 @@ class Module:
     source: str
     doc: str = ""
     functions: dict = field(default_factory=dict)
+    kept: dict = field(default_factory=dict)
 
     def add(self, name, expr, args, eq=None, doc="", lhs=None):
         """Add function ``name(*args)`` returning ``expr``.
@@ -122,12 +143,78 @@ class Module:
         if expr.atoms(sp.Derivative, sp.Integral) or any(
                 isinstance(f, sp.core.function.AppliedUndef) for f in expr.atoms(sp.Function)):
             raise ValueError(f"{name}: unevaluated derivative, integral or undefined function")
+        self._check_storable(name, expr)
         self.functions[name] = Function(name, expr, args, eq, doc, lhs)
         return self
+
+    def keep(self, name, expr, eq=None, doc=""):
+        """Store ``expr`` for later chapters (``load``) without generating NumPy code for it.
+
+        For results that later chapters build on symbolically: an equation (``sympy.Eq``), a
+        rate written with an open exit state, an intermediate of a derivation.  Names share
+        one namespace with the functions of :meth:`add`.
+        """
+        if not name.isidentifier() or keyword.iskeyword(name) or name.startswith("_"):
+            raise ValueError(f"expression name {name!r} is not a public Python identifier")
+        if name in self.functions or name in self.kept:
+            raise ValueError(f"{name!r} added twice to module {self.name!r}")
+        expr = sp.sympify(expr)
+        self._check_storable(name, expr)
+        self.kept[name] = Kept(name, expr, eq, doc)
+        return self
+
+    @staticmethod
+    def _check_storable(name, expr):
+        if expr.atoms(sp.Dummy):
+            raise ValueError(f"{name}: a Dummy symbol cannot be stored reproducibly")
+        back = _parse(sp.srepr(expr))
+        if back != expr:
+            raise ValueError(f"{name}: the expression does not survive sympy.srepr unchanged")
+
+    def expressions(self) -> dict:
+        """Every stored expression, functions' and kept ones: name -> (expr, eq, doc)."""
+        out = {n: (f.expr, f.eq, f.doc) for n, f in self.functions.items()}
+        out.update({n: (k.expr, k.eq, k.doc) for n, k in self.kept.items()})
+        return dict(sorted(out.items()))
 
     @property
     def path(self) -> Path:
         return GENERATED_DIR / f"{self.name}.py"
+
+    @property
+    def sympy_path(self) -> Path:
+        return GENERATED_DIR / f"{self.name}_sympy.py"
+
+    def render_sympy(self) -> str:
+        """The source of ``<name>_sympy.py``: the stored expressions as srepr text."""
+        lines = [
+            f"# Generated from {self.source} by `make codegen`. Do not edit.",
+            f'"""SymPy expressions derived and verified in {self.source}.',
+            "",
+            f'Load them with ``rocketbook.codegen.load("{self.name}")``; each entry is the',
+            '``sympy.srepr`` text of one expression, with its equation number and description."""',
+            "",
+            "EXPRESSIONS = {",
+        ]
+        for name, (expr, eq, doc) in self.expressions().items():
+            text = sp.srepr(expr)
+            pieces = textwrap.wrap(text, 88, break_long_words=True, break_on_hyphens=False,
+                                   drop_whitespace=False)
+            lines.append(f"    {name!r}: (")
+            lines += [f"        {piece!r}" for piece in pieces]
+            lines.append("    ),")
+        lines.append("}")
+        lines.append("")
+        lines.append("EQUATIONS = {")
+        for name, (expr, eq, doc) in self.expressions().items():
+            lines.append(f"    {name!r}: {eq!r},")
+        lines.append("}")
+        lines.append("")
+        lines.append("DESCRIPTIONS = {")
+        for name, (expr, eq, doc) in self.expressions().items():
+            lines.append(f"    {name!r}: {' '.join(doc.split())!r},")
+        lines.append("}")
+        return "\n".join(lines) + "\n"
 
     def render(self) -> str:
         """The module's full source text (deterministic)."""
@@ -146,25 +233,27 @@ class Module:
         return "\n".join(head) + "\n" + "".join(body)
 
     def emit(self, mode: str | None = None) -> Path:
-        """Check (default) or write (``ROCKETBOOK_CODEGEN=write``) the generated file."""
+        """Check (default) or write (``ROCKETBOOK_CODEGEN=write``) the generated files: the
+        NumPy module and its ``_sympy`` table of expressions.  Returns the NumPy module's
+        path."""
         mode = mode or os.environ.get(MODE_VARIABLE, "check")
         if mode not in ("check", "write"):
             raise ValueError(f"{MODE_VARIABLE} must be 'check' or 'write', not {mode!r}")
-        new = self.render()
-        old = self.path.read_text(encoding="utf-8") if self.path.exists() else None
-        if mode == "write":
+        for path, new in ((self.path, self.render()), (self.sympy_path, self.render_sympy())):
+            old = path.read_text(encoding="utf-8") if path.exists() else None
+            if mode == "write":
+                if old != new:
+                    path.parent.mkdir(parents=True, exist_ok=True)
+                    path.write_text(new, encoding="utf-8")
+                continue
+            if old is None:
+                raise DriftError(f"{path} does not exist; run `make codegen`")
             if old != new:
-                self.path.parent.mkdir(parents=True, exist_ok=True)
-                self.path.write_text(new, encoding="utf-8")
-            return self.path
-        if old is None:
-            raise DriftError(f"{self.path} does not exist; run `make codegen`")
-        if old != new:
-            diff = "".join(difflib.unified_diff(
-                old.splitlines(keepends=True), new.splitlines(keepends=True),
-                fromfile=f"{self.path.name} (checked in)", tofile=f"{self.path.name} (derived)"))
-            raise DriftError(f"{self.path} is stale (derived by {self.source}); "
-                             f"run `make codegen`.\n{diff}")
+                diff = "".join(difflib.unified_diff(
+                    old.splitlines(keepends=True), new.splitlines(keepends=True),
+                    fromfile=f"{path.name} (checked in)", tofile=f"{path.name} (derived)"))
+                raise DriftError(f"{path} is stale (derived by {self.source}); "
+                                 f"run `make codegen`.\n{diff}")
         return self.path
 
     def load(self):
@@ -217,6 +306,54 @@ def _real_or_nan(value) -> float:
     if isinstance(value, mpmath.mpc) and value.imag != 0:
         return float("nan")
     return float(mpmath.re(value))
+
+
+_NAMESPACE = None
+
+
+def _parse(text: str):
+    """The expression whose ``sympy.srepr`` is ``text``."""
+    global _NAMESPACE
+    if _NAMESPACE is None:
+        ns = {k: getattr(sp, k) for k in dir(sp) if not k.startswith("_")}
+        ns.update({k: getattr(cfunctions, k) for k in ("expm1", "log1p", "exp2", "log2",
+                                                        "fma", "log10", "Sqrt", "Cbrt",
+                                                        "hypot")})
+        _NAMESPACE = ns
+    return eval(text, {"__builtins__": {}}, dict(_NAMESPACE))   # generated, checked-in text
+
+
+class Expressions(dict):
+    """The expressions of one generated module, by name (see :func:`load`)."""
+
+    def __init__(self, name, items, equations, descriptions):
+        super().__init__(items)
+        self.name, self.equations, self.descriptions = name, equations, descriptions
+
+    def __missing__(self, key):
+        raise KeyError(f"{self.name} stores no expression {key!r}; it has: "
+                       + ", ".join(sorted(self)))
+
+
+def load(name: str) -> Expressions:
+    """The SymPy expressions a deriving chapter stored in ``generated/<name>_sympy.py``.
+
+    Read from disk each time (never from ``sys.modules``), so a chapter executed after
+    ``make codegen`` rewrote the file sees the new expressions.  Symbols come back with their
+    assumptions, so they are the very symbols of ``rocketbook.symbols``.
+    """
+    if not name.isidentifier():
+        raise ValueError(f"module name {name!r} is not an identifier")
+    path = GENERATED_DIR / f"{name}_sympy.py"
+    if not path.exists():
+        raise FileNotFoundError(f"{path} does not exist: the chapter deriving {name!r} has not "
+                                "been run with `make codegen`")
+    spec = importlib.util.spec_from_file_location(f"_rocketbook_sympy_{name}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    items = {key: _parse("".join(text) if isinstance(text, tuple) else text)
+             for key, text in mod.EXPRESSIONS.items()}
+    return Expressions(name, items, dict(mod.EQUATIONS), dict(mod.DESCRIPTIONS))
 
 
 def module(name: str, source: str, doc: str = "") -> Module:

@@ -38,6 +38,9 @@ class Flight:
     energy), ``work_power`` (W, work pushing the atmosphere) and ``internal_energy_power`` (U,
     internal energy carried out by the jet).
 
+    ``error_estimate``: the solver's estimate of the largest relative error of the burnout and
+    apex values (``None`` where there is none: fixed-rule runs, the faithful BASIC ports).
+
     Events: ``liftoff`` (when the net force first lifts the rocket off the pad; t = 0 unless the
     initial thrust is below the weight), ``burnout`` (end of the powered phase) and ``apex``.
     """
@@ -67,6 +70,7 @@ class Flight:
     work_power: np.ndarray | None = None
     internal_energy_power: np.ndarray | None = None
     notes: tuple = field(default=())
+    error_estimate: float | None = None
 
     def __post_init__(self):
         n = len(self.t)

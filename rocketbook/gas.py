@@ -42,17 +42,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import falling_zero, first_crossing, gauss_grid, running_integral_at
+from .integrate import NODES, Phase, Powered, converge, first_crossing, gauss_grid
 from .parameters import Model, check, check_less
 
-NODES = 32
-"""Gauss-Legendre nodes per interval.  On the Fig. 17 sweep (1.2-8 atm) burnout agrees with
-64 nodes to ~4e-12 (a rounding floor near the end of thrust) and the apex to ~1e-14; against
-the independent time-stepping solution (``rocketbook.reference.gas_solve_ivp``) the apex agrees
-to ~1e-13 and burnout to ~1e-9, the reference's own accuracy there (tests/test_gas.py)."""
-
 MAX_LOG_SPAN = 3.0
-"""Largest range of ln ρ per choked interval; longer ones (very low p_atm, vacuum) are split."""
+"""Largest range of ln ρ per choked panel; longer phases (very low p_atm, vacuum) are cut."""
 
 _FLAGS = ("consistent_energy", "pressure_thrust")
 
@@ -133,24 +127,33 @@ class GasRocket(Model):
         _, _, gf = _generated()
         return float(gf.initial_density(self.p0, self.R, self.T0, self.molar_mass))
 
-    def fly(self, samples: int = 401) -> Flight:
+    def fly(self, samples: int = 401, nodes: int | None = None) -> Flight:
         """Solve the flight; the powered phase is sampled at ``samples`` points (the choke
-        point, where the exit turns subsonic, is always one of them)."""
+        point, where the exit turns subsonic, is always one of them).
+
+        The result carries an error estimate (``Flight.error_estimate``) that met the
+        accuracy contract of the module docstring, or ``ConvergenceError`` is raised.
+        ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
+        refinement, no estimate), for convergence studies.
+        """
         if samples < 8:
             raise ValueError("samples must be at least 8")
-        sol = _solve(validate(self.params()), dense=samples)
-        return _flight(self, sol)
+        if nodes is not None and int(nodes) < 2:
+            raise ValueError("nodes must be at least 2")
+        sol, q = _solve(validate(self.params()), nodes=nodes)
+        return _flight(self, sol, q, samples, nodes)
 
     @staticmethod
     def _batch(params: dict) -> dict:
         """Burnout, apex and choke end for a dict of broadcast parameter arrays (for sweep)."""
-        return _solve(validate(params))
+        return _solve(validate(params))[0]
 
 
 # --- the physics at a vessel density, per regime (all from the generated modules) ----------
 
 class _Rows:
-    """The parameters of a batch, shaped (rows, 1) to broadcast against a node axis."""
+    """The parameters of a batch (or of its rows ``rows``), shaped (rows, 1) to broadcast
+    against a node axis."""
 
     def __init__(self, p, rows=slice(None)):
         self.P0 = p["p0"][rows, None]
@@ -168,11 +171,14 @@ class _Rows:
         self.rho0 = p["rho0"][rows, None]
         self.P_c = p["P_c"][rows, None]
         self.rho_c = p["rho_c"][rows, None]
+        self.rho_b = p["rho_b"][rows, None]
 
 
-def _state(r: _Rows, rho, choked):
+def _state(r: _Rows, rho, choked, d=None):
     """Vessel pressure and exit state at vessel density ``rho``; ``choked`` selects the regime
-    (an array broadcasting with ``rho``).  Returns a dict of arrays."""
+    (an array broadcasting with ``rho``).  ``d`` = ρ - ρ_b where the caller knows it exactly
+    (the w map: d = w²), for the subsonic jet speed near the end of thrust.  Returns a dict of
+    arrays."""
     _, gj, gf = _generated()
     choked = np.broadcast_to(choked, np.broadcast_shapes(np.shape(choked), np.shape(rho)))
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -180,8 +186,9 @@ def _state(r: _Rows, rho, choked):
                         gf.blowdown_pressure_choked(r.P0, r.PA, r.gam, rho, r.rho0))
         P_sub = np.maximum(gf.blowdown_pressure_subsonic(r.P_c, r.gam, rho, r.rho_c), r.PA)
         P = np.where(choked, P_ch, P_sub)
+        d = np.maximum(rho - r.rho_b if d is None else d, 0.0)
         v = np.where(choked, gj.exit_velocity_choked(P, r.gam, rho),
-                     gj.exit_velocity_subsonic(P, r.PA, r.gam, rho))
+                     gf.exit_velocity_near_burnout(P, r.gam, rho, r.rho_b, d))
         rho_e = np.where(choked, gj.exit_density_choked(r.gam, rho),
                          gj.exit_density_subsonic(P, r.PA, r.gam, rho))
         T_e = np.where(choked, gj.exit_temperature_choked(P, r.R, r.gam, r.m0, rho),
@@ -195,65 +202,69 @@ def _state(r: _Rows, rho, choked):
                 accel=gf.acceleration(thrust, r.M0, r.V0, r.g, rho))
 
 
-# --- intervals over rho ----------------------------------------------------------------------
+# --- the powered phase as phases over rho ---------------------------------------------------
 
-def _map(kind, hi, lo, rho_b, s):
-    """Density (rows, len(s)) and dρ/dσ over the interval from ``hi`` down to ``lo``.
+def _log_map(hi, lo):
+    """ln ρ linear in σ from ``hi`` (σ = -1) down to ``lo`` (σ = +1); empty when equal."""
+    hi, lo = hi[:, None], lo[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        span = np.where(hi > lo, np.log(lo / hi), 0.0)
 
-    ``kind`` "log": ln ρ linear in σ.  "w": ρ = ρ_b + w², w linear in σ (cancels the
-    square-root zero of the jet speed at ρ_b).  Empty intervals (hi == lo) get dρ/dσ = 0.
-    """
-    s = np.asarray(s, dtype=float)
-    hi, lo, rho_b = hi[:, None], lo[:, None], rho_b[:, None]
-    u = (s + 1) / 2
-    if kind == "log":
-        with np.errstate(divide="ignore", invalid="ignore"):
-            span = np.where(hi > lo, np.log(lo / hi), 0.0)
-        rho = hi * np.exp(span * u)
-        jac = rho * span / 2
-    else:
-        w_hi = np.sqrt(np.maximum(hi - rho_b, 0.0))
-        w_lo = np.sqrt(np.maximum(lo - rho_b, 0.0))
-        w = w_hi + (w_lo - w_hi) * u
-        rho = rho_b + w**2
-        jac = w * (w_lo - w_hi)
-    rho, jac = np.broadcast_arrays(rho, jac)
-    return rho, jac
+    def base(s):
+        rho = hi * np.exp(span * (s + 1) / 2)
+        return rho, rho * span / 2
+    return base
 
 
-@dataclass
-class _Segment:
-    kind: str           # "log" or "w"
-    choked: bool
-    pad: bool           # the rocket is still on its pad
-    hi: np.ndarray      # density at its start (rows,)
-    lo: np.ndarray      # density at its end (rows,)
+def _w_map(hi, lo, rho_b):
+    """ρ = ρ_b + w², w linear in σ: cancels the square-root zero of the jet speed at ρ_b."""
+    rho_b = rho_b[:, None]
+    w_hi = np.sqrt(np.maximum(hi[:, None] - rho_b, 0.0))
+    w_lo = np.sqrt(np.maximum(lo[:, None] - rho_b, 0.0))
+
+    def base(s):
+        w = w_hi + (w_lo - w_hi) * (s + 1) / 2
+        return rho_b + w**2, w * (w_lo - w_hi)
+    return base, w_hi[:, 0], w_lo[:, 0]
 
 
-def _segments(p, rho_l, n_log):
-    """The powered phase as intervals in time order: pad (choked, subsonic), flight (choked,
-    subsonic); each choked one split into ``n_log`` equal pieces of ln ρ."""
-    rho0, rho_c, rho_b = p["rho0"], p["rho_c"], p["rho_b"]
-    pieces = [
-        ("log", True, True, rho0, np.maximum(rho_c, rho_l)),
-        ("w", False, True, rho_c, np.minimum(rho_c, np.maximum(rho_b, rho_l))),
-        ("log", True, False, np.maximum(rho_l, rho_c), rho_c),
-        ("w", False, False, np.minimum(rho_l, rho_c), rho_b),
-    ]
+def _phases(p, idx):
+    """The powered phase of rockets ``idx`` in time order: pad (choked, subsonic), flight
+    (choked, subsonic); the choked phases in ln ρ, cut into pieces of at most MAX_LOG_SPAN."""
+    rows = _Rows(p, idx)
+    rho0, rho_c, rho_b, rho_l = (p[k][idx] for k in ("rho0", "rho_c", "rho_b", "rho_l"))
+    span = np.log(rho0 / np.maximum(rho_c, np.finfo(float).tiny))
+    pieces = max(1, int(np.ceil(np.max(span, initial=0.0) / MAX_LOG_SPAN)))
+    none = np.full(len(idx), np.inf)
+
+    def state(choked, w_hi=None, w_lo=None):
+        def f(rho, s):
+            d = None if choked else (w_hi[:, None] + (w_lo - w_hi)[:, None] * (s + 1) / 2)**2
+            st = _state(rows, rho, choked, d)
+            return st["rate"], st["accel"]
+        return f
+
     out = []
-    for kind, choked, pad, hi, lo in pieces:
-        if kind == "log" and n_log > 1:
-            with np.errstate(divide="ignore", invalid="ignore"):
-                span = np.where(hi > lo, np.log(lo / hi), 0.0)
-            edges = [hi * np.exp(span * i / n_log) for i in range(n_log)] + [lo]
-            out += [_Segment(kind, choked, pad, edges[i], edges[i + 1]) for i in range(n_log)]
-        else:
-            out.append(_Segment(kind, choked, pad, hi, lo))
-    return out
+    for pad, (hi, lo) in ((True, (rho0, np.maximum(rho_c, rho_l))),
+                          (False, (np.maximum(rho_l, rho_c), rho_c))):
+        out.append(("choked", pad, Phase(_log_map(hi, lo), state(True), pad, none, none,
+                                         pieces=pieces, tag="choked")))
+    for pad, (hi, lo) in ((True, (rho_c, np.minimum(rho_c, np.maximum(rho_b, rho_l)))),
+                          (False, (np.minimum(rho_l, rho_c), rho_b))):
+        base, w_hi, w_lo = _w_map(hi, lo, rho_b)
+        # the exit speed's branch point ρ = 0 is w = ±i√ρ_b: at √ρ from either end
+        with np.errstate(divide="ignore", invalid="ignore"):
+            width = w_hi - w_lo
+            left = np.where(width > 0, np.sqrt(hi) / width, np.inf)
+            right = np.where(width > 0, np.sqrt(lo) / width, np.inf)
+        out.append(("subsonic", pad, Phase(base, state(False, w_hi, w_lo), pad, left, right,
+                                           tag="subsonic")))
+    order = [("choked", True), ("subsonic", True), ("choked", False), ("subsonic", False)]
+    return [ph for key in order for (tag, pad, ph) in out if (tag, pad) == key]
 
 
 def _prepare(p):
-    """Initial density, choke point, end of thrust (all closed forms), per row."""
+    """Initial density, choke point, end of thrust (all closed forms), lift-off, per row."""
     _, gj, gf = _generated()
     P0, PA, gam = p["p0"], p["p_atm"], p["gamma"]
     cons = p["consistent_energy"]
@@ -276,30 +287,35 @@ def _prepare(p):
         if np.any(p["pressure_thrust"] & vacuum):
             J = J * np.where(p["pressure_thrust"], 1 + 1 / gam, 1.0)   # chapter 5: 1 + 1/γ
         t_cut = 1.05 * J / (p["dry_mass"] * p["g"])
-        rho_min = np.where(cons, gf.vacuum_density_consistent(P0, p["nozzle_area"], p["volume"], gam,
-                                                              rho0, t_cut),
-                           gf.vacuum_density(P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut))
+        with np.errstate(under="ignore"):
+            rho_min = np.where(cons, gf.vacuum_density_consistent(
+                P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut),
+                gf.vacuum_density(P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut))
+        # ... or sooner, where what the jet has left to give is negligible: the blowdown
+        # from any state is again a vacuum blowdown, so the impulse left at density ρ is
+        # J(P(ρ), ρ) ∝ ρ^k (k = 1 + q, chapter 5), read off here at ρ0/e
+        one_e = rho0 / np.e
+        P_e1 = np.where(cons, gf.blowdown_pressure_choked_consistent(P0, gam, one_e, rho0),
+                        gf.blowdown_pressure_choked(P0, PA, gam, one_e, rho0))
+        J_e1 = np.where(cons, gf.vacuum_impulse_consistent(P_e1, p["volume"], gam, one_e),
+                        gf.vacuum_impulse(P_e1, p["volume"], gam, one_e))
+        k = np.log(J / np.where(vacuum, J_e1, 1.0))
+        mass_ratio = 1 + rho0 * p["volume"] / p["dry_mass"]
+        # left impulse / M0 below 1e-15 of the impulse over the start mass
+        rho_neg = rho0 * (1e-15 / mass_ratio)**(1 / np.where(vacuum, k, 1.0))
+        rho_min = np.maximum(rho_min, rho_neg)
         rho_c = np.where(vacuum, rho_min, rho_c)
         rho_b = np.where(vacuum, rho_min, rho_b)
         P_c = np.where(vacuum, 0.0, P_c)
-    return dict(p, rho0=rho0, rho_c=rho_c, rho_b=rho_b, P_c=P_c, vacuum=vacuum, choked0=choked0)
-
-
-def _solve(p: dict, dense: int | None = None) -> dict:
-    p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
-    p = _prepare(p)
-    rows = _Rows(p)
-    grid = gauss_grid(NODES)
-    nrow = len(p["p0"])
-    rho0, rho_c, rho_b = p["rho0"], p["rho_c"], p["rho_b"]
-
+    q = dict(p, rho0=rho0, rho_c=rho_c, rho_b=rho_b, P_c=P_c, vacuum=vacuum, choked0=choked0)
     # lift-off: where the net upward force first turns positive (at once, usually)
-    start = _state(rows, rho0[:, None], p["choked0"][:, None])
+    nrow = len(P0)
+    start = _state(_Rows(q), rho0[:, None], choked0[:, None])
     heavy = start["accel"][:, 0] <= 0
     rho_l = rho0.copy()
     lifts = np.ones(nrow, dtype=bool)
     if heavy.any():
-        sub = _Rows(p, heavy)
+        sub = _Rows(q, np.nonzero(heavy)[0])
 
         def accel(rs):
             return _state(sub, rs, rs > sub.rho_c)["accel"]
@@ -307,155 +323,113 @@ def _solve(p: dict, dense: int | None = None) -> dict:
         xl, found = first_crossing(accel, rho0[heavy], rho_b[heavy])
         rho_l[heavy] = np.where(found, xl, rho_b[heavy])
         lifts[heavy] = found
+    q.update(rho_l=rho_l, lifts=lifts)
+    return q
 
-    span = np.log(rho0 / np.maximum(rho_c, np.finfo(float).tiny))
-    n_log = max(1, int(np.ceil(np.max(span) / MAX_LOG_SPAN)))
-    segs = _segments(p, rho_l, n_log)
 
-    t0 = np.zeros(nrow)
-    V0 = np.zeros(nrow)
-    X0 = np.zeros(nrow)
-    parts = []
-    for seg in segs:
-        rho, jac = _map(seg.kind, seg.hi, seg.lo, rho_b, grid.nodes)
-        st = _state(rows, rho, seg.choked)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dtds = np.where(jac == 0, 0.0, jac / st["rate"])
-        a = 0.0 if seg.pad else st["accel"]
-        dVds = np.where(dtds == 0, 0.0, a * dtds)        # empty intervals contribute nothing
-        V_nodes = V0[:, None] + dVds @ grid.cumulative_t
-        dXds = V_nodes * dtds
-        parts.append(dict(seg=seg, dtds=dtds, dVds=dVds, dXds=dXds, V_nodes=V_nodes,
-                          t0=t0, V0=V0, X0=X0))
-        t0 = t0 + dtds @ grid.weights
-        V0 = V0 + dVds @ grid.weights
-        X0 = X0 + dXds @ grid.weights
-    t_b, V_b, X_b = t0, V0, X0
-    t_lift = sum(q["dtds"] @ grid.weights for q in parts if q["seg"].pad)
-    choke_t = sum(q["dtds"] @ grid.weights for q in parts if q["seg"].choked)
-    choke_t = np.where(p["vacuum"], np.inf, np.where(p["choked0"], choke_t, 0.0))
+def _level(q, nodes):
+    """solve(level, idx) for :func:`rocketbook.integrate.converge`."""
+    grid = gauss_grid(nodes)
 
-    up = np.maximum(V_b, 0.0)
-    apex_t = t_b + up / p["g"]
-    apex_h = X_b + up**2 / (2 * p["g"])
-    apex_at = np.full(nrow, -1)            # index of the part holding an apex within the burn
-    apex_s = np.ones(nrow)
-    falling = lifts & (V_b < 0)
-    if falling.any():
-        # the first flight interval in which V falls through zero
-        ends = np.array([q["V0"] + q["dVds"] @ grid.weights for q in parts])
-        flight = np.array([not q["seg"].pad for q in parts])[:, None]
-        k = np.argmax(flight & (ends < 0), axis=0)
-        for kk in np.unique(k[falling]):
-            rows_k = falling & (k == kk)
-            q = parts[kk]
-            s_top = falling_zero(q["V_nodes"][rows_k], q["dVds"][rows_k], grid)
-            apex_s[rows_k] = s_top
-            apex_at[rows_k] = kk
-            apex_t[rows_k] = q["t0"][rows_k] + running_integral_at(q["dtds"][rows_k], s_top, grid)
-            apex_h[rows_k] = q["X0"][rows_k] + running_integral_at(q["dXds"][rows_k], s_top, grid)
-    # in vacuum the jet never stops: the powered phase is cut at the apex
-    vac = p["vacuum"]
+    def solve(level, idx):
+        pw = Powered(_phases(q, idx), grid, level)
+        apex_t, apex_h, _, _ = pw.apex(q["g"][idx], q["lifts"][idx])
+        choke_t = pw.duration(0) + pw.duration(2)
+        return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
+                    apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad, choke_t=choke_t,
+                    V_scale=pw.V_scale, X_scale=pw.X_scale)
+    return solve
+
+
+def _describe(p):
+    def describe(i):
+        return "GasRocket(" + ", ".join(
+            f"{k}={bool(v[i])}" if k in _FLAGS else f"{k}={float(v[i]):.6g}"
+            for k, v in p.items()) + ")"
+    return describe
+
+
+def _solve(p: dict, nodes: int | None = None):
+    p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
+    q = _prepare(p)
+    nrow = len(q["p0"])
+    if nodes is not None:                       # a fixed rule, for convergence studies
+        out = _level(q, int(nodes))(0, np.arange(nrow))
+        out["error_estimate"] = np.full(nrow, np.nan)
+        out["level"] = np.zeros(nrow, dtype=int)
+    else:
+        out = converge(_level(q, NODES), nrow, _describe(p))
+    vac = q["vacuum"]
+    # in vacuum the jet never stops: the powered phase is cut at the apex when that comes
+    # within it, else where what the jet has left to give is negligible (see _prepare)
     if vac.any():
-        stay = vac & ~lifts
-        apex_t = np.where(stay, 0.0, apex_t)
-        apex_h = np.where(stay, 0.0, apex_h)
-        t_b = np.where(vac, apex_t, t_b)
-        X_b = np.where(vac, apex_h, X_b)
-        V_b = np.where(vac, 0.0, V_b)
-    out = dict(burnout_t=t_b, burnout_velocity=V_b, burnout_height=X_b, apex_t=apex_t,
-               apex_height=apex_h, choke_t=choke_t, liftoff_t=t_lift, lifts=lifts,
-               rho0=rho0, rho_c=rho_c, rho_b=rho_b, vacuum=vac)
-    if dense:
-        if nrow != 1:
-            raise ValueError("dense output is for a single rocket")
-        out = {key: value[0] for key, value in out.items()}
-        out["dense"] = _dense(rows, parts, grid, rho_b, dense, int(apex_at[0]), float(apex_s[0]),
-                              bool(vac[0]))
-    return out
+        stay = vac & ~q["lifts"]
+        out["apex_t"] = np.where(stay, 0.0, out["apex_t"])
+        out["apex_height"] = np.where(stay, 0.0, out["apex_height"])
+        at_apex = vac & (out["burnout_velocity"] <= 0)
+        out["burnout_t"] = np.where(at_apex, out["apex_t"], out["burnout_t"])
+        out["burnout_height"] = np.where(at_apex, out["apex_height"], out["burnout_height"])
+        out["burnout_velocity"] = np.where(at_apex, 0.0, out["burnout_velocity"])
+    out["choke_t"] = np.where(vac, np.inf, np.where(q["choked0"], out["choke_t"], 0.0))
+    out.update(lifts=q["lifts"], rho0=q["rho0"], rho_c=q["rho_c"], rho_b=q["rho_b"],
+               vacuum=vac)
+    return out, q
 
 
-def _dense(rows, parts, grid, rho_b, n, apex_at, apex_s, vacuum):
-    """Series over the powered phase at n points: every interval end is a sample point."""
-    spans = []
-    for i, q in enumerate(parts):
-        dur = float(q["dtds"][0] @ grid.weights)
-        stop = 1.0
-        if vacuum and i == apex_at:
-            stop = apex_s
-        elif vacuum and apex_at >= 0 and i > apex_at:
-            dur = 0.0
-        if vacuum and i == apex_at:
-            dur = float(running_integral_at(q["dtds"][0], np.array([stop]), grid)[0])
-        spans.append((i, dur, stop))
-    used = [(i, d, s) for i, d, s in spans if d > 0]
-    if not used:                                       # never moves: one instant
-        used = [(0, 0.0, 1.0)]
-    total = sum(d for _, d, _ in used) or 1.0
-    n = max(n, len(used) + 1)
-    free = n - 1 - len(used)                          # intervals beyond one per segment
-    share = [free * d / total for _, d, _ in used]
-    counts = [1 + int(np.floor(x)) for x in share]
-    for j in np.argsort([-(x % 1) for x in share], kind="stable")[: n - 1 - sum(counts)]:
-        counts[j] += 1
-    cols = {key: [] for key in ("rho", "t", "V", "X", "choked", "pad")}
-    for (i, _, stop), m in zip(used, counts):
-        q = parts[i]
-        seg = q["seg"]
-        s = np.linspace(-1.0, stop, m + 1)
-        if cols["t"]:
-            s = s[1:]
-        rho, _ = _map(seg.kind, seg.hi, seg.lo, rho_b, s)
-        cols["rho"].append(rho[0])
-        cols["t"].append(q["t0"][0] + running_integral_at(np.repeat(q["dtds"], len(s), 0), s, grid))
-        cols["V"].append(q["V0"][0] + running_integral_at(np.repeat(q["dVds"], len(s), 0), s, grid))
-        cols["X"].append(q["X0"][0] + running_integral_at(np.repeat(q["dXds"], len(s), 0), s, grid))
-        cols["choked"].append(np.full(len(s), seg.choked))
-        cols["pad"].append(np.full(len(s), seg.pad))
-    out = {key: np.concatenate(value) for key, value in cols.items()}
-    out["t"][0] = out["V"][0] = out["X"][0] = 0.0
-    return out
-
-
-def _flight(rocket: GasRocket, sol: dict) -> Flight:
+def _flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     cb, gj, gf = _generated()
     r = rocket
-    d = sol["dense"]
-    p = validate(r.params())
-    p = _prepare({k: np.atleast_1d(v) for k, v in p.items()})
-    rows = _Rows(p)
-    rho = d["rho"][None, :]
-    st = {k: v[0] for k, v in _state(rows, rho, d["choked"][None, :]).items()}
+    grid = gauss_grid(NODES if nodes is None else int(nodes))
+    phases = _phases(q, np.array([0]))
+    pw = Powered(phases, grid, int(sol["level"][0]))
+    _, _, panel, s_top = pw.apex(q["g"][:1], q["lifts"][:1])
+    vacuum = bool(sol["vacuum"][0])
+    in_burn = vacuum and int(panel[0]) >= 0
+    d = pw.dense(samples, until=(int(panel[0]), float(s_top[0])) if in_burn else None)
+    rows = _Rows(q)
+    rho = d["q"][None, :]
+    tags = np.array([ph.tag == "choked" for ph in phases])
+    choked = tags[d["phase"]]
+    on_pad = np.array([ph.pad for ph in phases])[d["phase"]]
+    lifts = bool(sol["lifts"][0])
+    if not lifts:
+        on_pad[:] = True
+    st = {k: v[0] for k, v in _state(rows, rho, choked[None, :]).items()}
     P = st["P"]
-    choked = d["choked"]
     P_w = np.where(r.consistent_energy & choked, st["P_e"], r.p_atm)
-    on_pad = d["pad"]
+    liftoff_t = float(sol["liftoff_t"][0])
     notes = []
-    if sol["vacuum"]:
+    if vacuum:
         notes.append("p_atm = 0: the jet never ends; the powered phase is cut at the apex, "
-                     "and burnout is reported there")
-    if not sol["lifts"]:
+                     "or before it where the impulse the jet has left is below 1e-15 of "
+                     "what it gave (burnout is reported at that cut)")
+    if not lifts:
         notes.append("the thrust never exceeded the weight: the rocket stayed on the pad")
-    elif sol["liftoff_t"] > 0:
-        notes.append(f"the rocket waited on the pad until t = {float(sol['liftoff_t']):.4g} s")
-    if sol["lifts"] and not sol["vacuum"] and sol["burnout_velocity"] < 0:
+    elif liftoff_t > 0:
+        notes.append(f"the rocket waited on the pad until t = {liftoff_t:.4g} s")
+    if lifts and not vacuum and sol["burnout_velocity"][0] < 0:
         notes.append("the rocket reached its apex before the thrust ended")
-    if sol["lifts"] and d["X"].min() < -1e-12:
+    X_scale = max(float(sol["X_scale"][0]), abs(float(sol["apex_height"][0])))
+    if lifts and d["X"].min() < -1e-9 * X_scale:
         notes.append("the rocket sank back below the pad while the jet still ran; the model "
                      "has no ground, so its heights below 0 are not physical")
+    sol = {k: v[0] for k, v in sol.items()}
+    estimate = float(sol["error_estimate"])
+    method = (f"Gauss-Legendre quadrature over the vessel density (closed-form P(ρ)) on "
+              f"{pw.dtds.shape[1]} panels of {grid.n} nodes"
+              + ("" if np.isnan(estimate) else f", estimated relative error {estimate:.1e}"))
     burnout = Event(float(sol["burnout_t"]), float(sol["burnout_height"]),
                     float(sol["burnout_velocity"]))
     apex = Event(float(sol["apex_t"]), float(sol["apex_height"]), 0.0)
     return Flight(
-        t=d["t"], pressure=P, temperature=cb.gas_temperature(P, r.R, r.molar_mass, d["rho"]),
+        t=d["t"], pressure=P, temperature=cb.gas_temperature(P, r.R, r.molar_mass, d["q"]),
         exhaust_velocity=st["v"], thrust=st["thrust"],
-        mass=gf.rocket_mass(r.dry_mass, r.volume, d["rho"]),
+        mass=gf.rocket_mass(r.dry_mass, r.volume, d["q"]),
         acceleration=np.where(on_pad, 0.0, st["accel"]), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
-        liftoff=Event(float(sol["liftoff_t"]), 0.0, 0.0) if sol["lifts"] else None,
-        rocket=r, method=f"Gauss-Legendre quadrature over the vessel density ({NODES} nodes "
-                         "per interval; closed-form P(ρ))",
-        density=d["rho"], exit_density=st["rho_e"], exit_temperature=st["T_e"],
+        liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
+        rocket=r, method=method, error_estimate=None if np.isnan(estimate) else estimate,
+        density=d["q"], exit_density=st["rho_e"], exit_temperature=st["T_e"],
         exit_pressure=st["P_e"], choked=choked,
         kinetic_power=gj.kinetic_power(r.nozzle_area, st["rho_e"], st["v"]),
         work_power=gj.work_power(P_w, r.nozzle_area, st["v"]),

@@ -1,26 +1,62 @@
-"""Integrators shared by the models.
+"""Integrators shared by the models: nested spectral quadrature with an error estimate.
 
-The water phase of the paper's model is *separable*: the surface speed dx/dt = f(x) (2-2′)
-and the rocket's acceleration a(x) (3-1′) depend on x alone, so time, velocity and height are
-integrals over x,
+The paper's powered phases are *one-dimensional*: for the water rocket the surface speed
+dx/dt = f(x) (2-2′) and the acceleration a(x) (3-1′) depend on the water position x alone; for
+the gas rocket the pressure is a closed-form function of the vessel density ρ (chapter 5), so
+dρ/dt and dV/dt depend on ρ alone.  Time, velocity and height are therefore nested integrals
+over one variable q,
 
-    t(x) = ∫ dx/f,   V(x) = ∫ a dx/f,   X(x) = ∫ V dx/f,
+    t(q) = ∫ dq/q̇,   V(q) = ∫ a dq/q̇,   X(q) = ∫ V dq/q̇,
 
-and no step-by-step time integration is needed.  :class:`GaussGrid` evaluates such nested
-integrals spectrally: the integrand is sampled at n Gauss-Legendre nodes of the interval, and a
-fixed n×n matrix gives the running integral at every node (exact for polynomials of degree
-< n), so a whole batch of rockets is one matrix product.  With a change of variable that
-removes the square-root end-point singularity (see ``rocketbook.water``) the integrands are
-analytic and the error falls exponentially with n.
+and no step-by-step time integration is needed.
+
+How the integrals are evaluated
+-------------------------------
+A powered phase is a sequence of :class:`Phase` objects in time order (pad, flight; choked,
+subsonic), each with a *base map* σ ∈ [-1, 1] → q chosen to remove the singularity it is known
+to meet (e.g. x = x_e - w², which cancels the square-root zero of the jet speed).  Each phase
+is cut into *panels*, graded geometrically towards any end near which the model says the
+integrands have a singular point (a pole of 1/M just beyond the end of the water, the branch
+point x = 0, ...), so that on every panel the integrands are analytic well beyond the panel
+(Bernstein-ellipse parameter ≥ 3 + √8 for a real singular point).  On each panel the
+integrands are sampled at n Gauss-Legendre nodes; a fixed n×n matrix gives the running
+integral at every node (exact for polynomials of degree < n), and the panels are chained.  A
+whole batch of rockets is a handful of array operations.
+
+The error estimate (:func:`converge`): every quantity is computed twice, on the panels and on
+the panels halved; the difference estimates the error of the coarser result, and so bounds
+that of the finer one, which is returned.  Rockets whose estimate exceeds :data:`TOLERANCE`
+are recomputed with the panels halved again, up to :data:`MAX_LEVEL` times; if that is not
+enough, :class:`ConvergenceError` names the rocket.  No result leaves without an estimate.
 
 ``first_crossing`` locates where a sampled function first changes sign, by bisection.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
+from typing import Callable
 
 import numpy as np
 from numpy.polynomial import legendre as _leg
+
+NODES = 24
+"""Gauss-Legendre nodes per panel."""
+
+TOLERANCE = 1e-11
+"""Largest accepted error estimate, relative to each quantity's scale (see :func:`converge`).
+The estimate is the difference between a result and one on panels twice as large, so it
+bounds the error of the returned (finer) result with a wide margin; the models promise 1e-9."""
+
+MAX_LEVEL = 10
+"""Most halvings of every panel before :class:`ConvergenceError` is raised."""
+
+QUANTITIES = ("burnout_t", "burnout_velocity", "burnout_height", "apex_t", "apex_height")
+"""The results every model reports and :func:`converge` estimates."""
+
+
+class ConvergenceError(RuntimeError):
+    """The quadrature could not meet its accuracy target for some rocket."""
 
 
 class GaussGrid:
@@ -55,15 +91,22 @@ def falling_zero(values, derivative, grid):
     """σ where the interpolant of ``values`` (rows at the nodes) first falls through 0.
 
     Newton's method on the interpolants of the values and of their derivative d/dσ (also
-    given at the nodes), from the last node before the first non-positive one; one σ per
-    row.  Used for the highest point reached during a burn (V = 0).
+    given at the nodes), from the last node before the first non-positive one that follows
+    the largest value (from the last node if none is non-positive: the zero lies between it
+    and σ = 1); one σ per row.  Used for the highest point reached during a burn (V = 0).
     """
-    k = np.argmax(values <= 0, axis=-1)
-    s = grid.nodes[np.maximum(k - 1, 0)]
+    values = np.atleast_2d(values)
+    # the first non-positive node after the highest one (V may rise before it falls)
+    top = np.argmax(values, axis=-1)
+    after = (values <= 0) & (np.arange(values.shape[-1]) >= top[:, None])
+    k = np.where(after.any(axis=-1), np.argmax(after, axis=-1), values.shape[-1])
+    s = grid.nodes[np.clip(k - 1, 0, values.shape[-1] - 1)]
     c_val = grid.coefficients @ np.atleast_2d(values).T      # Legendre coefficients, (n, rows)
     c_der = grid.coefficients @ np.atleast_2d(derivative).T
     for _ in range(40):
-        step = _leg.legval(s, c_val, tensor=False) / _leg.legval(s, c_der, tensor=False)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = _leg.legval(s, c_val, tensor=False) / _leg.legval(s, c_der, tensor=False)
+        step = np.where(np.isfinite(step), step, 0.0)
         s = np.clip(s - step, -1.0, 1.0)
         if np.all(np.abs(step) < 1e-15):
             break
@@ -107,3 +150,290 @@ def first_crossing(fun, a, b, samples: int = 64, iterations: int = 60):
         lo = np.where(up, lo, mid)
     x = np.where(already, a, np.where(found, hi, b))
     return x, found
+
+
+# --- panels ----------------------------------------------------------------------------------
+
+def graded_edges(left, right, pieces: int = 1, most: int = 48) -> np.ndarray:
+    """Panel edges in σ ∈ [-1, 1], one row per rocket, graded towards singular ends.
+
+    ``left``/``right`` (rows,) are the distances of the nearest singular point of the
+    integrands beyond the σ = -1 / σ = +1 end, in units of the phase's span in its base
+    variable (``inf``: none).  Towards an end at relative distance d the panels halve in
+    length until the last is no longer than d, so every panel sees its nearest singular point
+    at least its own length away.  ``pieces`` first cuts the phase into that many equal
+    panels.  Every row gets the same number of edges (repeated edges make empty panels, which
+    contribute nothing), so a batch stays one array.
+    """
+    left = np.asarray(left, dtype=float)
+    right = np.asarray(right, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        n_l = np.where(left < 1, np.ceil(np.log2(1 / np.maximum(left, 2.0**-most))), 0)
+        n_r = np.where(right < 1, np.ceil(np.log2(1 / np.maximum(right, 2.0**-most))), 0)
+    n_l = np.clip(np.nan_to_num(n_l), 0, most).astype(int)
+    n_r = np.clip(np.nan_to_num(n_r), 0, most).astype(int)
+    rows = left.shape[0]
+    u = [np.zeros(rows), np.ones(rows)]
+    u += [np.full(rows, k / pieces) for k in range(1, pieces)]
+    for k in range(1, int(n_l.max(initial=0)) + 1):
+        u.append(np.where(k <= n_l, 0.5**k, 0.0))
+    for k in range(1, int(n_r.max(initial=0)) + 1):
+        u.append(np.where(k <= n_r, 1 - 0.5**k, 1.0))
+    return 2 * np.sort(np.stack(u, axis=1), axis=1) - 1
+
+
+def refine(edges: np.ndarray, level: int) -> np.ndarray:
+    """Each panel between ``edges`` (rows, E) cut into 2**level equal panels."""
+    if level == 0:
+        return edges
+    k = 2**level
+    lo, hi = edges[:, :-1], edges[:, 1:]
+    frac = np.arange(k) / k
+    inner = lo[..., None] + (hi - lo)[..., None] * frac          # (rows, E-1, k)
+    return np.concatenate([inner.reshape(len(edges), -1), edges[:, -1:]], axis=1)
+
+
+@dataclass
+class Phase:
+    """One stretch of a powered phase, in one base variable.
+
+    ``base(σ)`` maps σ ∈ [-1, 1] (array (rows, m)) to the model's variable q and dq/dσ;
+    ``state(q, σ)`` returns (dq/dt, dV/dt) there (σ too, so that a model can compute small
+    differences such as x_e - x exactly from the map; the acceleration is ignored while
+    ``pad``: the rocket rests on its pad); ``left``/``right`` are the relative distances of singular points
+    beyond its ends (see :func:`graded_edges`); ``pieces`` a number of equal first cuts;
+    ``tag`` whatever the model wants back in the dense output (e.g. "choked").
+    """
+
+    base: Callable
+    state: Callable
+    pad: bool
+    left: np.ndarray
+    right: np.ndarray
+    pieces: int = 1
+    tag: object = None
+
+
+class Powered:
+    """The nested integrals t, V, X of a powered phase over its panels (see module docstring).
+
+    Arrays are (rows, P, n) at the nodes of the P panels in time order, or (rows, P) per
+    panel: ``dtds``, ``dVds``, ``dXds`` (densities in the panel's σ), ``V_nodes``;
+    ``t_start``, ``V_start``, ``X_start`` at each panel's start; totals ``t_b``, ``V_b``,
+    ``X_b``.
+    """
+
+    def __init__(self, phases, grid: GaussGrid, level: int = 0):
+        self.phases, self.grid = phases, grid
+        parts = {key: [] for key in ("dtds", "dVds", "lo", "hi")}
+        pad, owner = [], []
+        for k, ph in enumerate(phases):
+            edges = refine(graded_edges(ph.left, ph.right, ph.pieces), level)
+            lo, hi = edges[:, :-1], edges[:, 1:]
+            s = lo[..., None] + (hi - lo)[..., None] * (grid.nodes + 1) / 2   # (rows, P, n)
+            rows, panels, n = s.shape
+            sig = s.reshape(rows, panels * n)
+            q, dq = ph.base(sig)
+            jac = dq.reshape(s.shape) * ((hi - lo) / 2)[..., None]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rate, accel = ph.state(q, sig)
+                dtds = np.where(jac == 0, 0.0, jac / rate.reshape(s.shape))
+            if ph.pad:
+                dVds = np.zeros_like(dtds)
+            else:
+                dVds = np.where(dtds == 0, 0.0, accel.reshape(s.shape) * dtds)
+            for key, value in (("dtds", dtds), ("dVds", dVds), ("lo", lo), ("hi", hi)):
+                parts[key].append(value)
+            pad += [ph.pad] * panels
+            owner += [k] * panels
+        self.dtds, self.dVds = (np.concatenate(parts[key], axis=1) for key in ("dtds", "dVds"))
+        self.lo, self.hi = (np.concatenate(parts[key], axis=1) for key in ("lo", "hi"))
+        self.pad = np.array(pad, dtype=bool)
+        self.owner = np.array(owner)
+        w = grid.weights
+        dt = self.dtds @ w
+        dV = self.dVds @ w
+        self.t_start = np.cumsum(dt, axis=1) - dt
+        self.V_start = np.cumsum(dV, axis=1) - dV
+        self.V_nodes = self.V_start[..., None] + self.dVds @ grid.cumulative_t
+        self.dXds = self.V_nodes * self.dtds
+        dX = self.dXds @ w
+        self.X_start = np.cumsum(dX, axis=1) - dX
+        self.t_b, self.V_b, self.X_b = dt.sum(axis=1), dV.sum(axis=1), dX.sum(axis=1)
+        self.t_pad = (dt * self.pad).sum(axis=1)
+        # natural scales of the quantities, for relative error estimates
+        self.V_scale = np.abs(dV).sum(axis=1)
+        self.X_scale = np.abs(dX).sum(axis=1)
+
+    def duration(self, phase: int) -> np.ndarray:
+        """Time spent in phase number ``phase`` (rows,)."""
+        return ((self.dtds @ self.grid.weights) * (self.owner == phase)).sum(axis=1)
+
+    def apex(self, g, lifts):
+        """(apex_t, apex_height, panel, s) per row: the highest point of the flight.
+
+        After burnout the rocket coasts up for V_b/g; a highest point within the burn is
+        where V falls through zero in a panel (the interpolant of V located by Newton's
+        method), and the highest of these and the coast's apex is the apex.  ``panel`` is -1
+        where the apex comes after burnout, else the panel holding it and ``s`` its σ there.
+        """
+        grid = self.grid
+        up = np.maximum(self.V_b, 0.0)
+        apex_t = self.t_b + up / g
+        apex_h = np.where(self.V_b > 0, self.X_b + up**2 / (2 * g), -np.inf)
+        panel = np.full(len(apex_t), -1)
+        s_at = np.ones(len(apex_t))
+        V_end = self.V_start + self.dVds @ grid.weights
+        rising = (self.V_start > 0) | (self.V_nodes.max(axis=-1) > 0)
+        cross = lifts[:, None] & ~self.pad[None, :] & rising & (V_end <= 0)
+        rows, panels = np.nonzero(cross)
+        if rows.size:
+            s = falling_zero(self.V_nodes[rows, panels], self.dVds[rows, panels], grid)
+            h = self.X_start[rows, panels] + running_integral_at(
+                self.dXds[rows, panels], s, grid)
+            t = self.t_start[rows, panels] + running_integral_at(
+                self.dtds[rows, panels], s, grid)
+            for i in np.argsort(h, kind="stable"):            # the highest one wins
+                r = rows[i]
+                if h[i] > apex_h[r]:
+                    apex_h[r], apex_t[r], panel[r], s_at[r] = h[i], t[i], panels[i], s[i]
+        apex_h = np.where(np.isfinite(apex_h), apex_h, np.where(lifts, self.X_b, 0.0))
+        return apex_t, apex_h, panel, s_at
+
+    def dense(self, n: int, until=None) -> dict:
+        """The first row's series at about ``n`` samples (every phase boundary is one).
+
+        Samples are spread over the phases in proportion to their durations, evenly in each
+        phase's base σ.  ``until`` = (panel, s) stops at that point (an apex in the burn).
+        Returns arrays t, V, X, q (the model's variable), phase (index of the phase).
+        """
+        grid = self.grid
+        stop_panel, stop_s = until if until is not None else (-1, 1.0)
+        stop_phase = self.owner[stop_panel] if stop_panel >= 0 else len(self.phases)
+        stop_sigma = 1.0
+        if stop_panel >= 0:
+            lo, hi = self.lo[0, stop_panel], self.hi[0, stop_panel]
+            stop_sigma = lo + (hi - lo) * (stop_s + 1) / 2
+        spans = []
+        for k in range(len(self.phases)):
+            if k > stop_phase:
+                break
+            dur = float(self.duration(k)[0])
+            top = stop_sigma if k == stop_phase else 1.0
+            if k == stop_phase and stop_panel >= 0:
+                dur = float(self._at(stop_sigma, k, "dtds")[0]) - float(self._start(k))
+            spans.append((k, dur, top))
+        used = [sp for sp in spans if sp[1] > 0] or spans[:1]
+        total = sum(d for _, d, _ in used) or 1.0
+        n = max(n, len(used) + 1)
+        free = n - 1 - len(used)
+        share = [free * d / total for _, d, _ in used]
+        counts = [1 + int(np.floor(x)) for x in share]
+        for j in np.argsort([-(x % 1) for x in share], kind="stable")[: n - 1 - sum(counts)]:
+            counts[j] += 1
+        cols = {key: [] for key in ("t", "V", "X", "q", "phase")}
+        for (k, _, top), m in zip(used, counts):
+            sig = np.linspace(-1.0, top, m + 1)
+            if cols["t"]:
+                sig = sig[1:]
+            cols["t"].append(self._at(sig, k, "dtds"))
+            cols["V"].append(self._at(sig, k, "dVds"))
+            cols["X"].append(self._at(sig, k, "dXds"))
+            cols["q"].append(self.phases[k].base(sig[None, :])[0][0])
+            cols["phase"].append(np.full(len(sig), k))
+        out = {key: np.concatenate(value) for key, value in cols.items()}
+        out["t"][0] = out["V"][0] = out["X"][0] = 0.0
+        return out
+
+    def _start(self, phase):
+        first = int(np.argmax(self.owner == phase))
+        return self.t_start[0, first]
+
+    def _at(self, sigma, phase, density):
+        """Running t, V or X (by its density's name) of the first row at base σ of a phase."""
+        sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
+        idx = np.nonzero(self.owner == phase)[0]
+        lo, hi = self.lo[0, idx], self.hi[0, idx]
+        # the panel holding each σ: the last non-empty one starting at or before it
+        j = np.clip(np.searchsorted(lo, sigma, side="right") - 1, 0, len(idx) - 1)
+        while True:                                   # skip empty panels
+            empty = hi[j] <= lo[j]
+            if not np.any(empty & (j > 0)):
+                break
+            j = np.where(empty & (j > 0), j - 1, j)
+        p = idx[j]
+        width = np.where(hi[j] > lo[j], hi[j] - lo[j], 1.0)
+        s = np.clip(2 * (sigma - lo[j]) / width - 1, -1.0, 1.0)
+        start = {"dtds": self.t_start, "dVds": self.V_start, "dXds": self.X_start}[density]
+        dens = getattr(self, density)[0, p]
+        return start[0, p] + running_integral_at(dens, s, self.grid)
+
+
+# --- the error estimate ----------------------------------------------------------------------
+
+def scales(result: dict) -> dict:
+    """The scale against which each quantity's error is measured: its own size, or the size
+    of what it integrates where it passes near zero (a velocity that ends near 0, say)."""
+    t_scale = np.maximum(np.abs(result["burnout_t"]), np.abs(result["apex_t"]))
+    X_scale = np.maximum.reduce([np.abs(result["burnout_height"]), np.abs(result["apex_height"]),
+                                 result["X_scale"]])
+    return dict(burnout_t=t_scale, apex_t=t_scale, burnout_height=X_scale, apex_height=X_scale,
+                burnout_velocity=np.maximum(np.abs(result["burnout_velocity"]),
+                                            result["V_scale"]))
+
+
+def estimate(coarse: dict, fine: dict) -> np.ndarray:
+    """Largest relative difference of the :data:`QUANTITIES` between two results (rows,);
+    NaN anywhere makes it NaN (never accepted)."""
+    sc = scales(fine)
+    worst = np.zeros(len(fine["burnout_t"]))
+    for key in QUANTITIES:
+        diff = np.abs(np.asarray(fine[key], float) - np.asarray(coarse[key], float))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rel = np.where(diff == 0, 0.0, diff / sc[key])
+        worst = np.fmax(worst, rel)
+        worst = np.where(np.isnan(fine[key]) | np.isnan(coarse[key]), np.nan, worst)
+    return worst
+
+
+def converge(solve, rows: int, describe=None, tol: float = TOLERANCE,
+             max_level: int = MAX_LEVEL) -> dict:
+    """Results of ``solve`` with an error estimate that meets ``tol`` for every row.
+
+    ``solve(level, idx)`` returns a dict of (len(idx),) arrays, the :data:`QUANTITIES` and
+    ``V_scale``/``X_scale`` among them, computed with every panel halved ``level`` times.
+    Level 0 and 1 are compared for all rows; rows whose estimate exceeds ``tol`` are
+    recomputed one level finer and compared with their previous result, and so on.  The
+    returned dict holds the finest result of each row, plus ``error_estimate`` and ``level``.
+    ``describe(i)`` names row i in the :class:`ConvergenceError` raised when ``max_level`` is
+    not enough.
+    """
+    idx = np.arange(rows)
+    coarse, out = solve(0, idx), solve(1, idx)
+    est = estimate(coarse, out)
+    out = {key: np.array(value, copy=True) for key, value in out.items()}
+    level = np.ones(rows, dtype=int)
+    bad = ~(est <= tol)
+    lev = 1
+    while bad.any():
+        if lev >= max_level:
+            i = int(np.argmax(bad))
+            who = describe(i) if describe else f"row {i}"
+            raise ConvergenceError(
+                f"the quadrature could not reach the relative accuracy {tol:g} for {who} "
+                f"(estimate {est[i]:.1e} after halving every panel {lev} times); this rocket "
+                "lies outside the domain the solver is built for")
+        sub = np.nonzero(bad)[0]
+        finer = solve(lev + 1, sub)
+        prev = {key: value[sub] for key, value in out.items()}
+        e = estimate(prev, finer)
+        for key, value in finer.items():
+            out[key][sub] = value
+        est[sub] = e
+        level[sub] = lev + 1
+        bad = np.zeros(rows, dtype=bool)
+        bad[sub] = ~(e <= tol)
+        lev += 1
+    out["error_estimate"] = est
+    out["level"] = level
+    return out

@@ -9,29 +9,59 @@ import sympy as sp
 from .symbols import gamma
 
 
+def normal_powers(expr, rounds: int = 3):
+    """``expr`` with powers of positive bases merged and every exponent brought to one
+    fraction, so that e.g. (γ+1)**(1/2 + (2γ+1)/(2(γ-1))) and (γ+1)**(3γ/(2(γ-1))) become
+    the same term (SymPy merges exponents only when they are syntactically equal)."""
+    e = sp.expand(expr)
+    for _ in range(rounds):
+        e = sp.powsimp(sp.expand_power_base(e, force=True), force=True)
+        e = e.replace(lambda z: z.is_Pow,
+                      lambda z: sp.Pow(z.base, sp.cancel(sp.together(z.exp))))
+    return e
+
+
+def _differs_numerically(a, b, points: int = 8, digits: int = 40) -> bool:
+    """True when a - b is not zero to ``digits`` digits at some random point of the physical
+    domain (every symbol positive, gamma > 1), evaluated with mpmath at ``digits`` + 10
+    digits (exact rational powers would make SymPy factor huge integers)."""
+    import mpmath
+
+    rng = np.random.default_rng(0)
+    syms = sorted(a.free_symbols | b.free_symbols, key=str)
+    modules = [{"expm1": mpmath.expm1, "log1p": mpmath.log1p}, "mpmath"]
+    fa, fb = (sp.lambdify(syms, e, modules=modules) for e in (a, b))
+    with mpmath.workdps(digits + 10):
+        for _ in range(points):
+            vals = [mpmath.mpf(int(rng.integers(1, 10**6))) / 10**5 for _ in syms]
+            if gamma in syms:
+                vals[syms.index(gamma)] = 1 + mpmath.mpf(int(rng.integers(1, 10**6))) / 10**6
+            va, vb = fa(*vals), fb(*vals)
+            if abs(va - vb) > mpmath.mpf(10)**-digits * max(abs(va), abs(vb), 1):
+                return True
+    return False
+
+
 def equal(a, b):
-    """a == b symbolically.  SymPy needs help with powers of positive symbols such as
-    (P_A/P)**(1/gamma): try plain simplification, then expanded power bases, then (for
-    products) the logarithm of the ratio, then the ratio in terms of u = 2/(gamma+1); if all
-    fail, test the identity to 40 digits at random points."""
+    """a == b symbolically.
+
+    First a quick refutation: if a - b is not zero to 40 digits at random points of the
+    physical domain (all symbols positive, gamma > 1), False.  Then proofs, cheapest first:
+    plain simplification; merged powers and exponents (:func:`normal_powers`); the ratio in
+    terms of u = 2/(gamma+1), whose powers combine; the logarithm of the ratio for small
+    products.  If none succeeds the identity holds to 40 digits at 8 random points, which is
+    accepted (SymPy cannot combine some sums of such powers)."""
+    a, b = sp.sympify(a), sp.sympify(b)
+    if _differs_numerically(a, b):
+        return False
     if sp.simplify(a - b) == 0:
         return True
-    if sp.simplify(sp.powsimp(sp.expand_power_base(sp.expand(a - b), force=True), force=True)) == 0:
+    if sp.simplify(normal_powers(a - b)) == 0:
         return True
-    if sp.simplify(sp.expand_log(sp.log(sp.factor(a) / sp.factor(b)), force=True)) == 0:
-        return True
-    u = sp.Symbol("u", positive=True)            # u = 2/(gamma + 1): its powers combine
-    if sp.simplify((a / b).subs(gamma, 2 / u - 1)) == 1:
-        return True
-    # last resort, for sums of such powers that SymPy cannot combine: the identity must hold
-    # to 40 digits at 8 random points of the physical domain (all symbols positive, gamma > 1)
-    rng = np.random.default_rng(0)
-    syms = sorted((a - b).free_symbols, key=str)
-    for _ in range(8):
-        point = {s: sp.Rational(int(rng.integers(1, 10**6)), 10**5) for s in syms}
-        if gamma in point:
-            point[gamma] = 1 + sp.Rational(int(rng.integers(1, 10**6)), 10**6)
-        va, vb = sp.N(a.subs(point), 50), sp.N(b.subs(point), 50)
-        if abs(va - vb) > sp.Float(10)**-40 * max(abs(va), abs(vb), 1):
-            return False
+    if b != 0 and sp.count_ops(a) + sp.count_ops(b) < 60:   # larger ones take minutes
+        u = sp.Symbol("u", positive=True)        # u = 2/(gamma + 1): its powers combine
+        if sp.simplify(normal_powers((a / b).subs(gamma, 2 / u - 1))) == 1:
+            return True
+        if sp.simplify(sp.expand_log(sp.log(sp.factor(a) / sp.factor(b)), force=True)) == 0:
+            return True
     return True

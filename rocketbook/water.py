@@ -31,12 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import falling_zero, first_crossing, gauss_grid, running_integral_at
+from .integrate import NODES, Phase, Powered, converge, first_crossing, gauss_grid
 from .parameters import Model, check, check_less
-
-NODES = 32
-"""Gauss-Legendre nodes per integral (1e-14 relative against 64 nodes on the Fig. 8 sweep;
-the tests check it against independent solutions)."""
 
 
 def _generated():
@@ -96,185 +92,215 @@ class WaterRocket(Model):
     def fly(self, samples: int = 401, nodes: int | None = None) -> Flight:
         """Solve the flight; the powered phase is sampled at ``samples`` points.
 
-        ``nodes`` overrides the number of Gauss-Legendre nodes (default :data:`NODES`), for
-        convergence studies.
+        The result carries an error estimate (``Flight.error_estimate``) that met the
+        accuracy contract of the module docstring, or ``ConvergenceError`` is raised.
+        ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
+        refinement, no estimate), for convergence studies.
         """
         if samples < 2:
             raise ValueError("samples must be at least 2")
-        sol = _solve({k: np.asarray(v) for k, v in self.params().items()}, dense=samples,
-                     nodes=nodes)
-        return _flight(self, sol)
+        if nodes is not None and int(nodes) < 2:
+            raise ValueError("nodes must be at least 2")
+        p = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in self.params().items()}
+        sol, q = _solve(p, nodes=nodes)
+        return _flight(self, sol, q, samples, nodes)
 
     @staticmethod
     def _batch(params: dict) -> dict:
         """Burnout and apex for a dict of broadcast parameter arrays (used by sweep)."""
-        return _solve(validate(params))
+        return _solve(validate(params))[0]
 
 
-# --- the solver ----------------------------------------------------------------------------
+# --- the solver ---------------------------------------------------------------------------
 
-def _grid(xa, xb, x_e, use_w, s):
-    """Points x (batch, len(s)) and Jacobian dx/dσ over [xa, xb] at σ = s in [-1, 1].
-
-    Where ``use_w``, x = x_e - w² with w linear in σ (removes the jet-stop singularity);
-    elsewhere x is linear in σ.
-    """
-    s = np.asarray(s, dtype=float)
-    xa = np.asarray(xa, dtype=float)[..., None]
-    xb = np.asarray(xb, dtype=float)[..., None]
-    x_e = np.asarray(x_e, dtype=float)[..., None]
-    use_w = np.asarray(use_w)[..., None]
-    wa = np.sqrt(np.where(use_w, x_e - xa, 0.0))
-    wb = np.sqrt(np.where(use_w, np.maximum(x_e - xb, 0.0), 0.0))
-    w = wa + (wb - wa) * (s + 1) / 2
-    half = (xb - xa) / 2
-    x = np.where(use_w, x_e - w**2, xa + half * (s + 1))
-    jac = np.where(use_w, w * (wa - wb), half)
-    return x, np.broadcast_to(jac, x.shape)
+def _rows(p: dict, idx) -> dict:
+    return {k: v[idx][:, None] for k, v in p.items()}
 
 
-def _solve(p: dict, dense: int | None = None, nodes: int | None = None) -> dict:
+def _prepare(p: dict) -> dict:
+    """Per rocket: the start x0, where the jet would stop (x_e; inf in vacuum), where the burn
+    ends, the pole of 1/M beyond the end of the water, and the lift-off point."""
     wj, wf = _generated()
-    p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
-    P0, PA, gam, rho = p["p0"], p["p_atm"], p["gamma"], p["rho"]
-    L, S, S1, M0, g = p["length"], p["nozzle_area"], p["bottle_area"], p["dry_mass"], p["g"]
+    P0, PA, gam = p["p0"], p["p_atm"], p["gamma"]
+    L, S1, rho = p["length"], p["bottle_area"], p["rho"]
     x0 = L * (1 - p["fill"])
     vacuum = PA == 0
     with np.errstate(divide="ignore"):
-        x_e = np.where(vacuum, np.inf, wj.jet_stop_position(P0, np.where(vacuum, 1.0, PA), gam, x0))
+        x_e = np.where(vacuum, np.inf,
+                       wj.jet_stop_position(P0, np.where(vacuum, 1.0, PA), gam, x0))
     x_end = np.minimum(x_e, L)
-    # Substitute x = x_e - w^2 where the jet-stop point is near enough to spoil the plain
-    # integrand's smoothness; far away (or in vacuum) integrate in x itself.
+    # 1/M(x) has its pole where the rocket would have no mass left: just beyond x = L for a
+    # light bottle (M0 << the water), the cause of slow convergence without grading
+    x_pole = L + p["dry_mass"] / (rho * S1)
+    # x = x_e - w² where the jet-stop point is near enough to spoil the plain integrand
     use_w = np.isfinite(x_e) & (x_e < L + 2 * (L - x0))
-    x_e_safe = np.where(use_w, x_e, 0.0)
-    grid = gauss_grid(NODES if nodes is None else int(nodes))
-
-    def speed(xs):
-        return wj.surface_speed(P0[..., None], PA[..., None], S[..., None], S1[..., None],
-                                gam[..., None], rho[..., None], xs, x0[..., None])
-
-    def accel(xs):
-        Pn = wj.air_pressure(P0[..., None], x0[..., None], xs, gam[..., None])
-        return wf.acceleration(L[..., None], M0[..., None], np.maximum(Pn, PA[..., None]),
-                               PA[..., None], S[..., None], S1[..., None], g[..., None],
-                               rho[..., None], xs)
-
-    def time_density(xa, xb):            # dt/dσ at the nodes over [xa, xb]
-        xs, jac = _grid(xa, xb, x_e_safe, use_w, grid.nodes)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return xs, np.where(jac == 0, 0.0, jac / speed(xs))   # an empty interval takes no time
-
+    q = dict(p, x0=x0, x_e=x_e, x_end=x_end, x_pole=x_pole, use_w=use_w,
+             x_e_safe=np.where(use_w, x_e, 0.0))
     # lift-off: where the net upward force first becomes positive (x0 in the usual case);
     # only rockets too heavy for their initial thrust need the search
     x_lift, lifts = x0.copy(), np.ones(x0.shape, dtype=bool)
-    t_lift = np.zeros(x0.shape)
-    heavy = accel(x0[..., None])[..., 0] <= 0
+    heavy = _accel(q, np.arange(len(x0)), x0[:, None])[:, 0] <= 0
     if heavy.any():
-        sub = {k: v[heavy] for k, v in p.items()}
-        xl, found = first_crossing(
-            lambda xs: wf.acceleration(
-                sub["length"][..., None], sub["dry_mass"][..., None],
-                np.maximum(wj.air_pressure(sub["p0"][..., None], x0[heavy][..., None], xs,
-                                           sub["gamma"][..., None]), sub["p_atm"][..., None]),
-                sub["p_atm"][..., None], sub["nozzle_area"][..., None],
-                sub["bottle_area"][..., None], sub["g"][..., None], sub["rho"][..., None], xs),
-            x0[heavy], x_end[heavy])
+        rows = np.nonzero(heavy)[0]
+        xl, found = first_crossing(lambda xs: _accel(q, rows, xs), x0[heavy], x_end[heavy])
         x_lift[heavy] = np.where(found, xl, x_end[heavy])
         lifts[heavy] = found
-        # pad phase [x0, x_lift]: only time passes
-        _, dtds = time_density(x0, x_lift)
-        t_lift = np.where(heavy, dtds @ grid.weights, 0.0)
-    # flight phase [x_lift, x_end]
-    xs, dtds = time_density(x_lift, x_end)
-    dVds = accel(xs) * dtds
-    V_nodes = dVds @ grid.cumulative_t                      # V at the nodes
-    t_b = t_lift + dtds @ grid.weights
-    V_b = dVds @ grid.weights
-    X_b = (V_nodes * dtds) @ grid.weights
-    up = np.maximum(V_b, 0.0)
-    apex_t = t_b + up / g
-    apex_h = X_b + up**2 / (2 * g)
-    falling = V_b < 0
-    if falling.any():   # the thrust died before the water was gone: apex within the burn
-        f = falling
-        s_top = falling_zero(V_nodes[f], dVds[f], grid)
-        apex_h[f] = running_integral_at(V_nodes[f] * dtds[f], s_top, grid)
-        apex_t[f] = t_lift[f] + running_integral_at(dtds[f], s_top, grid)
-    out = dict(burnout_t=t_b, burnout_velocity=V_b, burnout_height=X_b, apex_t=apex_t,
-               apex_height=apex_h, liftoff_t=t_lift, lifts=lifts, x_end=x_end, x_e=x_e)
-    if dense:
-        if len(x0) != 1:
-            raise ValueError("dense output is for a single rocket")
-        out = {k: v[0] for k, v in out.items()}
-        out["dense"] = _dense({k: v[0] for k, v in p.items()}, x0[0], x_lift[0], x_end[0],
-                              x_e_safe[0], use_w[0], grid, t_lift[0],
-                              dtds[0] @ grid.cumulative_t, V_nodes[0],
-                              (V_nodes[0] * dtds[0]) @ grid.cumulative_t, dense)
-    return out
+    q.update(x_lift=x_lift, lifts=lifts)
+    return q
 
 
-def _dense(p, x0, x_lift, x_end, x_e, use_w, grid, t_lift, t_nodes, V_nodes, X_nodes, n):
-    """Series (x, t, V, X) at n points over the powered phase, the pad part (if any) first."""
-    wj, _ = _generated()
-    parts = []
-    lifts = x_lift < x_end
-    if x_lift > x0:                      # on the pad: V = X = 0 while time runs
-        n_pad = int(np.clip(round(n * (x_lift - x0) / (x_end - x0)), 2, n - 2)) if lifts else n
-        s = np.linspace(-1, 1, n_pad)[:-1] if lifts else np.linspace(-1, 1, n)
-        xn, jn = _grid(x0, x_lift, x_e, use_w, grid.nodes)
-        f = wj.surface_speed(p["p0"], p["p_atm"], p["nozzle_area"], p["bottle_area"],
-                             p["gamma"], p["rho"], xn, x0)
-        t_pad = grid.interpolation(s) @ ((jn / f) @ grid.cumulative_t)
-        t_pad[0] = 0.0
-        zero = np.zeros(len(s))
-        parts.append((_grid(x0, x_lift, x_e, use_w, s)[0], t_pad, zero, zero))
-        n -= len(s)
-        if not lifts:
-            return dict(zip("xtVX", (np.concatenate(c) for c in zip(*parts))))
-    s = np.linspace(-1, 1, n)
-    interp = grid.interpolation(s)
-    t = t_lift + interp @ t_nodes
-    V = interp @ V_nodes
-    X = interp @ X_nodes
-    t[0], V[0], X[0] = t_lift, 0.0, 0.0   # exact at lift-off
-    parts.append((_grid(x_lift, x_end, x_e, use_w, s)[0], t, V, X))
-    x, t, V, X = (np.concatenate(c) for c in zip(*parts))
-    return dict(x=x, t=t, V=V, X=X)
-
-
-def _flight(rocket: WaterRocket, sol: dict) -> Flight:
+def _accel(q, idx, xs):
+    """dV/dt (3-1′) at water positions xs (rows, m) of the rockets idx."""
     wj, wf = _generated()
-    d = sol["dense"]
+    r = _rows({k: q[k] for k in ("p0", "p_atm", "gamma", "length", "dry_mass", "nozzle_area",
+                                 "bottle_area", "g", "rho", "x0")}, idx)
+    P = np.maximum(wj.air_pressure(r["p0"], r["x0"], xs, r["gamma"]), r["p_atm"])
+    return wf.acceleration(r["length"], r["dry_mass"], P, r["p_atm"], r["nozzle_area"],
+                           r["bottle_area"], r["g"], r["rho"], xs)
+
+
+def _phase(q, idx, a, b, pad):
+    """The water phase from x = a to x = b (rows,) as a :class:`Phase`, in x or in w."""
+    wj, _ = _generated()
+    use_w = q["use_w"][idx][:, None]
+    x_e = q["x_e_safe"][idx][:, None]
+    a2, b2 = a[:, None], b[:, None]
+    wa = np.sqrt(np.where(use_w, x_e - a2, 0.0))
+    wb = np.sqrt(np.where(use_w, np.maximum(x_e - b2, 0.0), 0.0))
+
+    def base(s):
+        w = wa + (wb - wa) * (s + 1) / 2
+        x = np.where(use_w, x_e - w**2, a2 + (b2 - a2) * (s + 1) / 2)
+        jac = np.where(use_w, w * (wa - wb), (b2 - a2) / 2)
+        return x, np.broadcast_to(jac, x.shape)
+
+    r = _rows({k: q[k] for k in ("p0", "p_atm", "nozzle_area", "bottle_area", "gamma", "rho",
+                                 "x0")}, idx)
+
+    finite = np.isfinite(q["x_e"][idx])[:, None]
+    x_e_all = np.where(finite, q["x_e"][idx][:, None], 0.0)
+
+    def state(xs, s):
+        # d = x_e - x exactly: w² in the w map (x itself is rounded near x_e)
+        w = wa + (wb - wa) * (s + 1) / 2
+        d = np.where(use_w, w**2, np.maximum(x_e_all - xs, 0.0))
+        speed = np.where(
+            finite,
+            wj.surface_speed_near_stop(r["p_atm"], r["nozzle_area"], r["bottle_area"],
+                                       r["gamma"], r["rho"], xs, d),
+            wj.surface_speed(r["p0"], r["p_atm"], r["nozzle_area"], r["bottle_area"],
+                             r["gamma"], r["rho"], xs, r["x0"]))
+        return speed, (None if pad else _accel(q, idx, xs))
+
+    # relative distances of the singular points beyond each end, in the base variable
+    xe, xp = q["x_e"][idx], q["x_pole"][idx]
+    uw = q["use_w"][idx]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        span_x = b - a
+        left_x = a / span_x                                         # x = 0
+        right_x = np.minimum(xp - b, np.where(np.isfinite(xe), xe - b, np.inf)) / span_x
+        xe_w = np.where(uw, xe, 0.0)
+        wa1, wb1 = np.sqrt(np.where(uw, xe_w - a, 0.0)), np.sqrt(np.maximum(xe_w - b, 0.0))
+        span_w = wa1 - wb1
+        left_w = (np.sqrt(xe_w) - wa1) / span_w                     # x = 0 is w = √x_e
+        pole_w = np.where(xp < xe_w, wb1 - np.sqrt(np.maximum(xe_w - xp, 0.0)),
+                          np.sqrt(wb1**2 + np.maximum(xp - xe_w, 0.0)))
+        right_w = pole_w / span_w
+    left = np.where(uw, left_w, left_x)
+    right = np.where(uw, right_w, right_x)
+    empty = ~(b > a)
+    left, right = np.where(empty, np.inf, left), np.where(empty, np.inf, right)
+    return Phase(base, state, pad, np.nan_to_num(left, nan=np.inf),
+                 np.nan_to_num(right, nan=np.inf), tag="pad" if pad else "flight")
+
+
+def _phases(q, idx):
+    x0, xl, xend = q["x0"][idx], q["x_lift"][idx], q["x_end"][idx]
+    return [_phase(q, idx, x0, xl, True), _phase(q, idx, xl, xend, False)]
+
+
+def _level(q, nodes):
+    """solve(level, idx) for :func:`rocketbook.integrate.converge`."""
+    grid = gauss_grid(nodes)
+
+    def solve(level, idx):
+        pw = Powered(_phases(q, idx), grid, level)
+        apex_t, apex_h, _, _ = pw.apex(q["g"][idx], q["lifts"][idx])
+        return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
+                    apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad,
+                    V_scale=pw.V_scale, X_scale=pw.X_scale)
+    return solve
+
+
+def _describe(p):
+    def describe(i):
+        return "WaterRocket(" + ", ".join(f"{k}={float(v[i]):.6g}" for k, v in p.items()) + ")"
+    return describe
+
+
+def _solve(p: dict, nodes: int | None = None) -> dict:
+    """Burnout, apex and lift-off of a batch of rockets (dict of broadcast arrays)."""
+    p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
+    q = _prepare(p)
+    rows = len(q["x0"])
+    if nodes is not None:                       # a fixed rule, for convergence studies
+        out = _level(q, int(nodes))(0, np.arange(rows))
+        out["error_estimate"] = np.full(rows, np.nan)
+        out["level"] = np.zeros(rows, dtype=int)
+    else:
+        out = converge(_level(q, NODES), rows, _describe(p))
+    out.update(lifts=q["lifts"], x_end=q["x_end"], x_e=q["x_e"])
+    return out, q
+
+
+def _flight(rocket: WaterRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
+    wj, wf = _generated()
     r = rocket
-    x = d["x"]
+    grid = gauss_grid(NODES if nodes is None else int(nodes))
+    pw = Powered(_phases(q, np.array([0])), grid, int(sol["level"][0]))
+    _, _, panel, s_top = pw.apex(q["g"][:1], q["lifts"][:1])
+    d = pw.dense(samples)
+    x = d["q"]
     x0 = r.x0
+    lifts = bool(sol["lifts"][0])
+    liftoff_t = float(sol["liftoff_t"][0])
     P = np.maximum(wj.air_pressure(r.p0, x0, x, r.gamma), r.p_atm)
     v = wj.exhaust_velocity(P, r.p_atm, r.rho)
-    on_pad = d["t"] < sol["liftoff_t"] if sol["lifts"] else np.ones(x.shape, dtype=bool)
+    on_pad = d["phase"] == 0 if lifts else np.ones(x.shape, dtype=bool)
+    if lifts:
+        on_pad[np.argmax(d["phase"] == 1)] = False   # lift-off itself: the force is upward
     a = wf.acceleration(r.length, r.dry_mass, P, r.p_atm, r.nozzle_area, r.bottle_area, r.g,
                         r.rho, x)
     notes = []
-    if sol["x_end"] < r.length:
+    x_end = float(sol["x_end"][0])
+    if x_end < r.length:
         notes.append("the air reached p_atm before the water was gone: the jet stopped with "
-                     f"{r.rho * (r.length - float(sol['x_end'])) * r.bottle_area:.4g} kg of "
+                     f"{r.rho * (r.length - x_end) * r.bottle_area:.4g} kg of "
                      "water on board")
-    if not sol["lifts"]:
+    if not lifts:
         notes.append("the thrust never exceeded the weight: the rocket stayed on the pad")
-    elif sol["liftoff_t"] > 0:
-        notes.append(f"the rocket waited on the pad until t = {float(sol['liftoff_t']):.4g} s")
-    if sol["lifts"] and d["X"].min() < 0:
+    elif liftoff_t > 0:
+        notes.append(f"the rocket waited on the pad until t = {liftoff_t:.4g} s")
+    if lifts and sol["burnout_velocity"][0] < 0:
+        notes.append("the rocket reached its apex before the thrust ended")
+    X_scale = max(float(sol["X_scale"][0]), abs(float(sol["apex_height"][0])))
+    if lifts and d["X"].min() < -1e-9 * X_scale:
         notes.append("the rocket sank back below the pad while the jet still ran; the model "
                      "has no ground, so its heights below 0 are not physical")
-    burnout = Event(float(sol["burnout_t"]), float(sol["burnout_height"]),
-                    float(sol["burnout_velocity"]))
-    apex = Event(float(sol["apex_t"]), float(sol["apex_height"]), 0.0)
+    burnout = Event(float(sol["burnout_t"][0]), float(sol["burnout_height"][0]),
+                    float(sol["burnout_velocity"][0]))
+    apex = Event(float(sol["apex_t"][0]), float(sol["apex_height"][0]), 0.0)
+    panels = pw.dtds.shape[1]
+    estimate = float(sol["error_estimate"][0])
+    method = (f"Gauss-Legendre quadrature over x on {panels} panels of {grid.n} nodes"
+              + ("" if np.isnan(estimate) else f", estimated relative error {estimate:.1e}"))
     return Flight(
         t=d["t"], pressure=P, temperature=wj.air_temperature(r.T0, x0, x, r.gamma),
         exhaust_velocity=v, thrust=wf.thrust(P, r.p_atm, r.nozzle_area),
         mass=wf.rocket_mass(r.length, r.dry_mass, r.bottle_area, r.rho, x),
         acceleration=np.where(on_pad, 0.0, a), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
-        liftoff=Event(float(sol["liftoff_t"]), 0.0, 0.0) if sol["lifts"] else None,
-        rocket=r, method=f"Gauss-Legendre quadrature over x ({NODES} nodes)",
+        liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
+        rocket=r, method=method, error_estimate=None if np.isnan(estimate) else estimate,
         water_position=x, kinetic_power=wj.kinetic_power(r.nozzle_area, r.rho, v),
         work_power=wj.atmosphere_work_power(r.p_atm, r.nozzle_area, v), notes=tuple(notes))

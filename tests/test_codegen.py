@@ -138,8 +138,86 @@ def test_every_generated_module_names_an_existing_deriving_notebook():
         assert notebook.exists(), f"{path.name} names a missing notebook {m.group(1)}"
         cells = json.loads(notebook.read_text())["cells"]
         source = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
-        assert f'codegen.module("{path.stem}"' in source, f"{notebook.name} does not emit {path.stem}"
+        name = path.stem.removesuffix("_sympy")
+        assert f'codegen.module("{name}"' in source, f"{notebook.name} does not emit {name}"
         importlib.import_module(f"rocketbook.generated.{path.stem}")
+        assert (gen / f"{name}.py").exists() and (gen / f"{name}_sympy.py").exists(), name
+
+
+def test_sympy_tables_round_trip_and_refuse_what_cannot(gendir):
+    m = demo().keep("jet_squared", sp.Eq(sp.Symbol("v2"), 2 * (P - P_A) / rho), eq="(2-1)",
+                    doc="v squared")
+    m.emit(mode="write")
+    loaded = codegen.load("demo_jet")
+    assert set(loaded) == {"air_pressure", "exhaust_velocity", "jet_squared"}
+    assert loaded["exhaust_velocity"] == m.functions["exhaust_velocity"].expr
+    assert loaded["jet_squared"] == m.kept["jet_squared"].expr
+    # the symbols come back with their assumptions: the very symbols of rocketbook.symbols
+    assert loaded["air_pressure"].free_symbols == {P, x0, x, gamma}
+    assert loaded.equations["jet_squared"] == "(2-1)"
+    with pytest.raises(KeyError, match="stores no expression 'nope'.*air_pressure"):
+        loaded["nope"]
+    with pytest.raises(ValueError, match="Dummy"):
+        codegen.module("m", source="s").keep("bad", sp.Dummy("d") + P)
+    with pytest.raises(ValueError, match="twice"):
+        demo().keep("exhaust_velocity", P)
+    with pytest.raises(FileNotFoundError, match="make codegen"):
+        codegen.load("no_such_module")
+
+
+def test_sympy_table_drift_is_detected(gendir):
+    demo().emit(mode="write")
+    changed = demo().keep("extra", P * 2)          # the NumPy module is unchanged
+    with pytest.raises(codegen.DriftError, match="demo_jet_sympy.py is stale"):
+        changed.emit(mode="check")
+
+
+def test_rounding_safe_functions_are_printed_with_numpy(gendir):
+    from sympy.codegen.cfunctions import expm1, log1p
+    m = codegen.module("m1", source="s").add("f", expm1(log1p(x) * gamma), args=(x, gamma))
+    src = m.render()
+    assert "numpy.expm1(" in src and "numpy.log1p(" in src
+    ns = {}
+    exec(src, ns)
+    assert ns["f"](1e-20, 1.4) == pytest.approx(1.4e-20, rel=1e-15)   # no cancellation
+    m.emit(mode="write")
+    assert codegen.load("m1")["f"] == expm1(log1p(x) * gamma)
+
+
+GENERATED = ("water_jet", "water_flight", "compressible_bernoulli", "gas_jet", "gas_flight")
+
+
+@pytest.mark.parametrize("name", GENERATED)
+def test_generated_code_agrees_with_the_stored_expressions(name):
+    """The NumPy functions and the SymPy table come from one emit(); evaluate each stored
+    expression independently (mpmath, 30 digits) and the NumPy function at random points."""
+    import mpmath
+    mod = importlib.import_module(f"rocketbook.generated.{name}")
+    exprs = codegen.load(name)
+    rng = np.random.default_rng(7)
+    checked = 0
+    for fname in mod.__all__:
+        fn = getattr(mod, fname)
+        expr = exprs[fname]
+        params = list(__import__("inspect").signature(fn).parameters)
+        symbols = sorted(expr.free_symbols, key=lambda s: codegen.identifier(s))
+        by_name = {codegen.identifier(s): s for s in symbols}
+        assert set(by_name) <= set(params), (fname, params, by_name)
+        for _ in range(5):
+            vals = {p: float(rng.uniform(0.5, 2.0)) for p in params}
+            if "gamma" in vals:
+                vals["gamma"] = float(rng.uniform(1.1, 1.6))
+            with np.errstate(invalid="ignore"):         # a sqrt of a negative: NaN, checked
+                got = float(fn(**vals))
+            ref_fn = sp.lambdify([by_name[k] for k in by_name], expr, modules="mpmath")
+            with mpmath.workdps(30):
+                ref = ref_fn(*(mpmath.mpf(vals[k]) for k in by_name))
+            if isinstance(ref, mpmath.mpc):
+                assert np.isnan(got) or abs(ref.imag) < 1e-25, fname
+                continue
+            assert got == pytest.approx(float(ref), rel=1e-12, abs=1e-300), (fname, vals)
+            checked += 1
+    assert checked > 0
 
 
 def test_symtools_equal_proves_and_refutes():

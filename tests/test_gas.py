@@ -194,13 +194,13 @@ def test_pressure_is_the_closed_form_function_of_density(consistent):
     choked_sol, sub_sol = ref["solutions"]
     rho0 = r.rho0
     t = np.linspace(0, ref["choke_t"], 50)
-    rho, P = choked_sol.sol(t)[:2]
+    rho, P = np.exp(choked_sol.sol(t)[:2])           # the reference steps ln ρ, ln P
     closed = (gf.blowdown_pressure_choked_consistent(r.p0, r.gamma, rho, rho0) if consistent
               else gf.blowdown_pressure_choked(r.p0, r.p_atm, r.gamma, rho, rho0))
     assert np.allclose(P, closed, rtol=1e-10)
     # subsonic: isentropic from the switch on
     t2 = np.linspace(ref["choke_t"], sub_sol.t[-1], 50)
-    rho2, P2 = sub_sol.sol(t2)[:2]
+    rho2, P2 = np.exp(sub_sol.sol(t2)[:2])
     assert np.allclose(P2 / rho2**r.gamma, P2[0] / rho2[0]**r.gamma, rtol=1e-10)
 
 

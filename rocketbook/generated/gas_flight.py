@@ -5,7 +5,7 @@ Every function here was derived and verified in book/05-gas-flight.ipynb; change
 chapter and run `make codegen`, never this file."""
 import numpy
 
-__all__ = ['acceleration', 'blowdown_pressure_choked', 'blowdown_pressure_choked_consistent', 'blowdown_pressure_subsonic', 'burnout_density', 'choke_end_density', 'choke_end_density_consistent', 'initial_density', 'momentum_thrust', 'pressure_thrust', 'rocket_mass', 'vacuum_density', 'vacuum_density_consistent', 'vacuum_impulse', 'vacuum_impulse_consistent']
+__all__ = ['acceleration', 'blowdown_pressure_choked', 'blowdown_pressure_choked_consistent', 'blowdown_pressure_subsonic', 'burnout_density', 'choke_end_density', 'choke_end_density_consistent', 'exit_velocity_near_burnout', 'initial_density', 'momentum_thrust', 'pressure_thrust', 'rocket_mass', 'vacuum_density', 'vacuum_density_consistent', 'vacuum_impulse', 'vacuum_impulse_consistent']
 
 
 def acceleration(F, M_0, V_0, g, rho):
@@ -109,6 +109,21 @@ def choke_end_density_consistent(P_0, P_A, gamma, rho_0):
     Arguments (SI units): P_0, P_A, gamma, rho_0.
     """
     return rho_0*(P_A*(2/(gamma + 1))**(-gamma/(gamma - 1))/P_0)**(gamma**(-1.0))
+
+
+def exit_velocity_near_burnout(P, gamma, rho, rho_b, d_b):
+    r"""Subsonic jet speed written with d_b = rho - rho_b (on the isentrope that ends at rho_b), free of rounding as the thrust dies.
+
+    Paper eq. (5-1′).
+
+    .. math::
+
+        v = \frac{\sqrt{2} \sqrt{P} \sqrt{\gamma} \sqrt{- \frac{\operatorname{expm}_{1}{\left(\left(1 - \gamma\right) \operatorname{log1p}{\left(\frac{d_{b}}{\rho_{b}} \right)} \right)}}{\gamma - 1}}}{\sqrt{\rho}}
+
+    Arguments (SI units): P, gamma, rho, rho_b, d_b.
+    """
+    _c0 = gamma - 1
+    return numpy.sqrt(2)*numpy.sqrt(P)*numpy.sqrt(gamma)*numpy.sqrt(-numpy.expm1(-_c0*numpy.log1p(d_b/rho_b))/_c0)/numpy.sqrt(rho)
 
 
 def initial_density(P_0, R, T_0, m_0):

@@ -5,7 +5,7 @@ Every function here was derived and verified in book/01-water-jet.ipynb; change 
 chapter and run `make codegen`, never this file."""
 import numpy
 
-__all__ = ['air_internal_energy', 'air_pressure', 'air_temperature', 'atmosphere_work_power', 'exhaust_velocity', 'jet_stop_position', 'kinetic_power', 'surface_speed', 'vacuum_burn_time', 'vacuum_surface_position']
+__all__ = ['air_internal_energy', 'air_pressure', 'air_temperature', 'atmosphere_work_power', 'exhaust_velocity', 'jet_stop_position', 'kinetic_power', 'surface_speed', 'surface_speed_near_stop', 'vacuum_burn_time', 'vacuum_surface_position']
 
 
 def air_internal_energy(P, S_1, gamma, x):
@@ -114,6 +114,20 @@ def surface_speed(P_0, P_A, S, S_1, gamma, rho, x, x_0):
     Arguments (SI units): P_0, P_A, S, S_1, gamma, rho, x, x_0.
     """
     return S*numpy.sqrt(2*P_0*(x_0/x)**gamma - 2*P_A)/(S_1*numpy.sqrt(rho))
+
+
+def surface_speed_near_stop(P_A, S, S_1, gamma, rho, x, d_e):
+    r"""dx/dt written with d_e = x_e - x, free of rounding as x approaches x_e.
+
+    Paper eq. (2-2′).
+
+    .. math::
+
+        \frac{dx}{dt} = \frac{\sqrt{2} \sqrt{P_{A}} S \sqrt{\operatorname{expm}_{1}{\left(\gamma \operatorname{log1p}{\left(\frac{d_{e}}{x} \right)} \right)}}}{S_{1} \sqrt{\rho}}
+
+    Arguments (SI units): P_A, S, S_1, gamma, rho, x, d_e.
+    """
+    return numpy.sqrt(2)*numpy.sqrt(P_A)*S*numpy.sqrt(numpy.expm1(gamma*numpy.log1p(d_e/x)))/(S_1*numpy.sqrt(rho))
 
 
 def vacuum_burn_time(L, P_0, S, S_1, gamma, rho, x_0):
