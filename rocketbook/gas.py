@@ -263,6 +263,42 @@ def _phases(p, idx):
     return [ph for key in order for (tag, pad, ph) in out if (tag, pad) == key]
 
 
+def _vacuum_cut(p, rho0, rho_c, rho_b, P_c, vacuum):
+    """Where a blowdown into vacuum (which never ends) is cut: (rho_c, rho_b, P_c) with the
+    vacuum rows replaced (see _prepare)."""
+    _, gj, gf = _generated()
+    P0, PA, gam = p["p0"], p["p_atm"], p["gamma"]
+    cons = p["consistent_energy"]
+    # the jet never ends: cut the blowdown where the apex has surely passed,
+    # t_cut = 1.05 J/(M0 g) (V(t) <= J/M0 - g t, J the total impulse, chapter 5)
+    J = np.where(cons, gf.vacuum_impulse_consistent(P0, p["volume"], gam, rho0),
+                 gf.vacuum_impulse(P0, p["volume"], gam, rho0))
+    if np.any(p["pressure_thrust"] & vacuum):
+        J = J * np.where(p["pressure_thrust"], 1 + 1 / gam, 1.0)   # chapter 5: 1 + 1/γ
+    t_cut = 1.05 * J / (p["dry_mass"] * p["g"])
+    with np.errstate(under="ignore"):
+        rho_min = np.where(cons, gf.vacuum_density_consistent(
+            P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut),
+            gf.vacuum_density(P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut))
+    # ... or sooner, where what the jet has left to give is negligible: the blowdown
+    # from any state is again a vacuum blowdown, so the impulse left at density ρ is
+    # J(P(ρ), ρ) ∝ ρ^k (k = 1 + q, chapter 5), read off here at ρ0/e
+    one_e = rho0 / np.e
+    P_e1 = np.where(cons, gf.blowdown_pressure_choked_consistent(P0, gam, one_e, rho0),
+                    gf.blowdown_pressure_choked(P0, PA, gam, one_e, rho0))
+    J_e1 = np.where(cons, gf.vacuum_impulse_consistent(P_e1, p["volume"], gam, one_e),
+                    gf.vacuum_impulse(P_e1, p["volume"], gam, one_e))
+    k = np.log(J / np.where(vacuum, J_e1, 1.0))
+    mass_ratio = 1 + rho0 * p["volume"] / p["dry_mass"]
+    # left impulse / M0 below 1e-15 of the impulse over the start mass
+    rho_neg = rho0 * (1e-15 / mass_ratio)**(1 / np.where(vacuum, k, 1.0))
+    rho_min = np.maximum(rho_min, rho_neg)
+    rho_c = np.where(vacuum, rho_min, rho_c)
+    rho_b = np.where(vacuum, rho_min, rho_b)
+    P_c = np.where(vacuum, 0.0, P_c)
+    return rho_c, rho_b, P_c
+
+
 def _prepare(p):
     """Initial density, choke point, end of thrust (all closed forms), lift-off, per row."""
     _, gj, gf = _generated()
@@ -280,33 +316,9 @@ def _prepare(p):
     with np.errstate(divide="ignore", invalid="ignore"):
         rho_b = gf.burnout_density(PA, P_c, gam, rho_c)
     if vacuum.any():
-        # the jet never ends: cut the blowdown where the apex has surely passed,
-        # t_cut = 1.05 J/(M0 g) (V(t) <= J/M0 - g t, J the total impulse, chapter 5)
-        J = np.where(cons, gf.vacuum_impulse_consistent(P0, p["volume"], gam, rho0),
-                     gf.vacuum_impulse(P0, p["volume"], gam, rho0))
-        if np.any(p["pressure_thrust"] & vacuum):
-            J = J * np.where(p["pressure_thrust"], 1 + 1 / gam, 1.0)   # chapter 5: 1 + 1/γ
-        t_cut = 1.05 * J / (p["dry_mass"] * p["g"])
-        with np.errstate(under="ignore"):
-            rho_min = np.where(cons, gf.vacuum_density_consistent(
-                P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut),
-                gf.vacuum_density(P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut))
-        # ... or sooner, where what the jet has left to give is negligible: the blowdown
-        # from any state is again a vacuum blowdown, so the impulse left at density ρ is
-        # J(P(ρ), ρ) ∝ ρ^k (k = 1 + q, chapter 5), read off here at ρ0/e
-        one_e = rho0 / np.e
-        P_e1 = np.where(cons, gf.blowdown_pressure_choked_consistent(P0, gam, one_e, rho0),
-                        gf.blowdown_pressure_choked(P0, PA, gam, one_e, rho0))
-        J_e1 = np.where(cons, gf.vacuum_impulse_consistent(P_e1, p["volume"], gam, one_e),
-                        gf.vacuum_impulse(P_e1, p["volume"], gam, one_e))
-        k = np.log(J / np.where(vacuum, J_e1, 1.0))
-        mass_ratio = 1 + rho0 * p["volume"] / p["dry_mass"]
-        # left impulse / M0 below 1e-15 of the impulse over the start mass
-        rho_neg = rho0 * (1e-15 / mass_ratio)**(1 / np.where(vacuum, k, 1.0))
-        rho_min = np.maximum(rho_min, rho_neg)
-        rho_c = np.where(vacuum, rho_min, rho_c)
-        rho_b = np.where(vacuum, rho_min, rho_b)
-        P_c = np.where(vacuum, 0.0, P_c)
+        with np.errstate(invalid="ignore", divide="ignore", under="ignore"):
+            # other rows of a batch are not in vacuum: their values here are not used
+            rho_c, rho_b, P_c = _vacuum_cut(p, rho0, rho_c, rho_b, P_c, vacuum)
     q = dict(p, rho0=rho0, rho_c=rho_c, rho_b=rho_b, P_c=P_c, vacuum=vacuum, choked0=choked0)
     # lift-off: where the net upward force first turns positive (at once, usually)
     nrow = len(P0)
@@ -333,11 +345,13 @@ def _level(q, nodes):
 
     def solve(level, idx):
         pw = Powered(_phases(q, idx), grid, level)
-        apex_t, apex_h, _, _ = pw.apex(q["g"][idx], q["lifts"][idx])
+        g = q["g"][idx]
+        apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
         choke_t = pw.duration(0) + pw.duration(2)
         return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
                     apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad, choke_t=choke_t,
-                    V_scale=pw.V_scale, X_scale=pw.X_scale)
+                    V_scale=np.maximum(pw.V_scale, g * pw.t_b),
+                    X_scale=np.maximum(pw.X_scale, g * pw.t_b**2 / 2))
     return solve
 
 

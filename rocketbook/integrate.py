@@ -373,7 +373,10 @@ class Powered:
 
 def scales(result: dict) -> dict:
     """The scale against which each quantity's error is measured: its own size, or the size
-    of what it integrates where it passes near zero (a velocity that ends near 0, say)."""
+    of what it integrates where it passes near zero (a velocity that ends near 0, say).  The
+    models' ``V_scale`` and ``X_scale`` are at least g·t_b and g·t_b²/2, what gravity alone
+    gives over the burn, so that a rocket that barely moves is not judged on digits that
+    mean nothing."""
     t_scale = np.maximum(np.abs(result["burnout_t"]), np.abs(result["apex_t"]))
     X_scale = np.maximum.reduce([np.abs(result["burnout_height"]), np.abs(result["apex_height"]),
                                  result["X_scale"]])

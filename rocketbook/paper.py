@@ -7,6 +7,11 @@ GROCKET.BAS (1994-11-01).  The paper takes 1 atm = 1.0e5 Pa; so does everything 
 Each :class:`Reading` carries the value as printed, the half-width of its last printed digit
 (``rounding``: "agrees within the paper's rounding" means ``|book - value| <= rounding``), and
 where it comes from, quoted.  Nothing here is tuned: these are the paper's numbers, as printed.
+
+A reading's ``kind`` is ``"prediction"`` (the model computes it) or ``"input"`` (an input of
+the paper's case echoed back: the starting temperature is T0, the starting mass is the bottle
+plus the water put in, K = W at the start holds because the paper chose P0 = 2 P_A).  Inputs
+agree by construction, so counts of agreement ("n of N") count predictions only.
 """
 from __future__ import annotations
 
@@ -44,14 +49,17 @@ class Reading:
     rounding: float
     source: str
     quote: str = ""
+    kind: str = "prediction"
 
     def agrees(self, book_value: float) -> bool:
         """True when ``book_value`` rounds to the paper's printed value."""
         return abs(book_value - self.value) <= self.rounding * (1 + 1e-9)
 
 
-def _r(key, value, unit, rounding, source, quote=""):
-    return key, Reading(key, value, unit, rounding, source, quote)
+def _r(key, value, unit, rounding, source, quote="", kind="prediction"):
+    if kind not in ("prediction", "input"):
+        raise ValueError(f"kind must be 'prediction' or 'input', not {kind!r}")
+    return key, Reading(key, value, unit, rounding, source, quote, kind)
 
 
 WATER_READINGS = dict([
@@ -60,15 +68,17 @@ WATER_READINGS = dict([
     _r("exhaust_velocity_end", 10, "m/s", 0.5, "§3, Fig. 3", "噴出速度が14m/sから10m/sに下がる"),
     _r("thrust_start", 31, "N", 0.5, "§3, Fig. 3", "推進力は31Nから15Nに減少する"),
     _r("thrust_end", 15, "N", 0.5, "§3, Fig. 3", "推進力は31Nから15Nに減少する"),
-    _r("mass_start", 0.380, "kg", 0.0005, "§3, Fig. 4", "ロケットの質量が...380gから63gに激減する"),
+    _r("mass_start", 0.380, "kg", 0.0005, "§3, Fig. 4", "ロケットの質量が...380gから63gに激減する",
+       kind="input"),
     _r("mass_end", 0.063, "kg", 0.0005, "§3, Fig. 4", "ロケットの質量が...380gから63gに激減する"),
     _r("acceleration_start", 72, "m/s²", 0.5, "§3, Fig. 4", "加速度は逆に72m/s²から222m/s²に増加する"),
     _r("acceleration_end", 222, "m/s²", 0.5, "§3, Fig. 4", "加速度は逆に72m/s²から222m/s²に増加する"),
     _r("pressure_end", 1.4e5, "Pa", 0.05e5, "§3, Fig. 5", "圧力が1.4atmまで下がる"),
-    _r("temperature_start", 300.0, "K", 0.5, "§3, Fig. 5", "温度は27℃から3℃まで急激に降下する (27 °C = 300 K)"),
+    _r("temperature_start", 300.0, "K", 0.5, "§3, Fig. 5",
+       "温度は27℃から3℃まで急激に降下する (27 °C = 300 K)", kind="input"),
     _r("temperature_end", 276.0, "K", 0.5, "§3, Fig. 5", "温度は27℃から3℃まで急激に降下する (3 °C = 276 K)"),
     _r("kinetic_to_work_start", 1.0, "", 0.05, "§3, Fig. 6",
-       "最初は噴出する水の運動エネルギーと,水が大気を押しのける仕事は等しく"),
+       "最初は噴出する水の運動エネルギーと,水が大気を押しのける仕事は等しく", kind="input"),
     _r("burnout_height", 1.2, "m", 0.05, "§3, Fig. 7", "噴射終了時に高さ1.2mの地点で最高速度17m/sに達し"),
     _r("burnout_velocity", 17, "m/s", 0.5, "§3, Fig. 7", "噴射終了時に高さ1.2mの地点で最高速度17m/sに達し"),
     _r("apex_time", 1.9, "s", 0.05, "§3, Fig. 7", "時刻1.9秒で最高点に達し,17mまで上がる"),
@@ -93,7 +103,8 @@ GAS_READINGS = dict([
     _r("thrust_start", 34, "N", 0.5, "§6, Fig. 11", "推進力F=ρ'Sv²の大きさは,初めの値は34Nであり"),
     _r("acceleration_start", 515, "m/s²", 0.5, "§6, Fig. 12", "初期の加速度は515m/s²で"),
     _r("acceleration_ratio_to_water", 7, "", 0.5, "§6, Fig. 12", "水ロケットの約7倍である"),
-    _r("temperature_start", 300.0, "K", 0.5, "§6, Fig. 13", "温度が300[K](27℃)から223[K](-50℃)まで"),
+    _r("temperature_start", 300.0, "K", 0.5, "§6, Fig. 13", "温度が300[K](27℃)から223[K](-50℃)まで",
+       kind="input"),
     _r("temperature_end", 223.0, "K", 0.5, "§6, Fig. 13", "温度が300[K](27℃)から223[K](-50℃)まで"),
     _r("internal_to_work_start", 4, "", 0.5, "§6, Fig. 14",
        "噴出気体が運び去る内部エネルギーUが...仕事Wおよび...運動エネルギーKに...よりも約4倍大きい"),

@@ -69,12 +69,33 @@ def verdicts(readings: dict, values: dict) -> dict:
     return out
 
 
-def markdown_table(readings: dict, columns: dict) -> str:
+def of_kind(readings: dict, kind: str) -> dict:
+    """The readings of one ``kind``: ``"prediction"`` or ``"input"`` (see rocketbook.paper)."""
+    if kind not in ("prediction", "input"):
+        raise ValueError(f"kind must be 'prediction' or 'input', not {kind!r}")
+    return {k: r for k, r in readings.items() if r.kind == kind}
+
+
+def agreement(readings: dict, values: dict) -> tuple[int, int, list]:
+    """(agreeing, total, differing keys) over the *predictions* among ``readings``: inputs
+    echoed back agree by construction and are not counted."""
+    judged = verdicts(of_kind(readings, "prediction"), values)
+    differing = [k for k, v in judged.items() if v[3] == "differs"]
+    return len(judged) - len(differing), len(judged), differing
+
+
+def markdown_table(readings: dict, columns: dict, kind: str | None = None,
+                   extra: dict | None = None) -> str:
     """A Markdown table: reading, source, paper, then one value and one verdict column per
-    entry of ``columns`` (name -> values dict)."""
+    entry of ``columns`` (name -> values dict), and a column per entry of ``extra`` (name ->
+    {key: text}).  ``kind`` keeps only the predictions or only the inputs echoed back."""
+    if kind is not None:
+        readings = of_kind(readings, kind)
+    extra = extra or {}
     head = ["reading", "source", "paper"]
     for name in columns:
         head += [name, "verdict"]
+    head += list(extra)
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     judged = {name: verdicts(readings, vals) for name, vals in columns.items()}
     for key, r in readings.items():
@@ -82,6 +103,7 @@ def markdown_table(readings: dict, columns: dict) -> str:
         for name in columns:
             _, value, diff, verdict = judged[name][key]
             row += [f"{value:.4g} ({diff:+.2g})", verdict]
+        row += [str(texts[key]) for texts in extra.values()]
         lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
 

@@ -12,7 +12,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 
-def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: str = "DOP853",
+def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str = "DOP853",
                     dense: bool = False, end_margin: float = 1e-8):
     """Burnout and apex of a ``WaterRocket`` by integrating (2-2′) and (3-1′) in time.
 
@@ -21,12 +21,15 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: st
     be checked on a solution that shares no numerics with the model (``energy_out`` against
     ``internal_energy_drop``, the fall of U = PV/(γ-1) computed from the end state).
 
-    The rocket rests on the pad while its acceleration is <= 0 and it has not lifted off yet.
-    The burn ends at x = L, or where the air is back at p_atm (x = x_e).  The latter is
+    The rocket rests on the pad while its acceleration is <= 0 and it has not lifted off yet;
+    once off, it has no ground (as the model: a rocket that falls back while the jet still
+    runs goes on below the pad).  The burn ends at x = L, or where the air is back at p_atm (x = x_e).  The latter is
     approached with dx/dt -> 0 like √(x_e - x) (a zero that is touched, not crossed), so the
-    terminal event is placed at x = x_e(1 - ``end_margin``) and the last stretch is added from
-    that local behaviour: Δt = 2(x_e - x)/(dx/dt), with V and X advanced at the acceleration
-    there (an error of order ``end_margin`` times that stretch).
+    terminal event is placed at x = x_e - ``end_margin``·(x_e - x0) and the last stretch is
+    added from
+    that local behaviour: Δt = 2(x_e - x)/(dx/dt), with V and X advanced by a thrust that
+    falls like (t_b - t)² there.  Lift-off is an event: the integration on the pad stops where
+    the net force turns upward and restarts in flight from there.
     """
     from .generated import water_flight as wf, water_jet as wj
 
@@ -35,7 +38,7 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: st
     x_e = np.inf if r.p_atm == 0 else float(wj.jet_stop_position(r.p0, r.p_atm, r.gamma, x0))
     x_end = min(x_e, r.length)
     stops = x_e <= r.length
-    target = x_e * (1 - end_margin) if stops else x_end
+    target = x_e - end_margin * (x_e - x0) if stops else x_end
 
     def pressure(x):
         return max(float(wj.air_pressure(r.p0, x0, x, r.gamma)), r.p_atm)
@@ -55,13 +58,18 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: st
         return float(wj.kinetic_power(r.nozzle_area, r.rho, v)
                      + wj.atmosphere_work_power(r.p_atm, r.nozzle_area, v))
 
-    def rhs(t, y):
-        x, V, X, _ = y
-        xc = min(x, x_end)
-        a = accel(xc)
-        if V <= 0 and X <= 0 and a <= 0:      # still resting on the pad
-            a = 0.0
-        return [speed(xc), a, V, power(xc)]
+    # Runge-Kutta stages of the last step reach beyond x = L: there the equations are
+    # continued as they are (smooth up to the pole of 1/M at x_pole), not frozen at L, which
+    # would put a kink inside that step and spoil its error control
+    x_pole = r.length + r.dry_mass / (r.rho * r.bottle_area)
+    x_reach = min(x_e, r.length + 0.5 * (x_pole - r.length))
+
+    def rhs_for(flying):
+        def rhs(t, y):
+            x, V, X, _ = y
+            xc = min(x, x_reach)
+            return [speed(xc), accel(xc) if flying else 0.0, V, power(xc)]
+        return rhs
 
     def done(t, y):
         return y[0] - target
@@ -71,27 +79,45 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: st
         return y[1]
     top.terminal, top.direction = False, -1
 
-    t_max = 1e7                            # the terminal events end it long before
-    sol = solve_ivp(rhs, (0.0, t_max), [x0, 0.0, 0.0, 0.0], method=method, rtol=rtol,
-                    atol=atol, events=(done, top), dense_output=dense)
-    if not sol.t_events[0].size:
-        raise RuntimeError("solve_ivp: burn did not end")
+    def lift(t, y):                           # the net force turns upward: lift-off
+        return accel(min(y[0], x_reach))
+    lift.terminal, lift.direction = True, 1
+
+    # on the pad, then (once the force turns upward) in flight: two integrations, joined at
+    # the located lift-off, so that no step's trial stage can lift the rocket early
+    t, y = 0.0, np.array([x0, 0.0, 0.0, 0.0])
+    flying = accel(x0) > 0
+    nfev, tops, sols = 0, [], []
+    t_max = 1e7                               # the terminal events end it long before
+    while True:
+        events = (done, top) if flying else (done, lift)
+        sol = solve_ivp(rhs_for(flying), (t, t_max), y, method=method, rtol=rtol,
+                        atol=atol, events=events, dense_output=dense)
+        nfev += sol.nfev
+        sols.append(sol)
+        if flying:
+            tops += list(zip(sol.t_events[1], sol.y_events[1]))
+        if sol.t_events[0].size:
+            break
+        if flying or not sol.t_events[1].size:
+            raise RuntimeError(f"solve_ivp: the burn did not end ({sol.message})")
+        t, y, flying = float(sol.t_events[1][0]), sol.y_events[1][0], True
     tb = float(sol.t_events[0][0])
     xb, Vb, Xb, Eb = sol.y_events[0][0]
     if stops:
         # the last stretch to x_e: there x_e - x ∝ τ² (τ = t_b - t), so the thrust, ∝ P - P_A,
         # falls like τ² and the jet speed, hence K + W, like τ
         dt = 2 * (x_e - xb) / speed(xb)
-        if Vb > 0 or Xb > 0:                  # in flight
+        if flying:
             push = accel(xb) + r.g            # thrust / mass at the event
             Vb, Xb = (Vb + (push / 3 - r.g) * dt,
                       Xb + Vb * dt + (push / 4 - r.g / 2) * dt**2)
         tb, Eb, xb = tb + dt, Eb + power(xb) * dt / 2, x_e
     up = max(Vb, 0.0)
     apex_t, apex_h = tb + up / r.g, float(Xb) + up**2 / (2 * r.g)
-    if Vb < 0 and sol.t_events[1].size:       # the apex came before burnout
-        k = int(np.argmax(sol.y_events[1][:, 2]))
-        apex_t, apex_h = float(sol.t_events[1][k]), float(sol.y_events[1][k, 2])
+    highest = max(tops, key=lambda e: e[1][2], default=None)
+    if highest is not None and (Vb <= 0 or highest[1][2] > apex_h):   # an apex in the burn
+        apex_t, apex_h = float(highest[0]), float(highest[1][2])
     U = [float(wj.air_internal_energy(pressure(xx), r.bottle_area, r.gamma, xx))
          for xx in (x0, xb)]
     out = dict(burnout_t=tb, burnout_velocity=float(Vb), burnout_height=float(Xb),
@@ -99,19 +125,21 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: st
                internal_energy_drop=U[0] - U[1])
     if dense:
         out["solution"] = sol
+        out["solutions"] = sols
     return out
 
 
-def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: str = "DOP853",
+def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str = "DOP853",
                   dense: bool = False, end_margin: float = 1e-8):
     """Burnout and apex of a ``GasRocket`` by integrating (5-3′), (5-5′) and (6-1′) in time.
 
-    State (ln ρ, ln P, V, X), with the generated right-hand sides of chapter 4: the choked ones
-    while P* > P_A, the subsonic ones after (``solutions`` of ``dense=True`` hold these
-    logarithms).  The switch is an event (terminal; the integration restarts in the other
+    State (ln ρ, ln P, V, X) while P* > P_A, with chapter 4's generated choked right-hand
+    sides, then (ρ, P - P_A, V, X) with the subsonic ones (``solutions`` of ``dense=True``
+    hold these variables).  The switch is an event (terminal; the integration restarts in the other
     regime from the located state), never a step.  The end of thrust, P -> P_A, is approached
     with dP/dt -> 0 like √(P - P_A) (P - P_A ∝ (t_b - t)²), so the terminal event is placed at
-    P = P_A(1 + ``end_margin``) and the last stretch is added from that local behaviour:
+    P = P_A + ``end_margin``·(P_s - P_A), P_s the pressure where the exit turns (or starts)
+    subsonic, and the last stretch is added from that local behaviour:
     Δt = 2(P - P_A)/|dP/dt|, with V and X advanced by a thrust that falls like (t_b - t)²
     there.  The rocket rests on the pad while its acceleration is <= 0 and it has not lifted
     off; an apex within the burn is an event (V = 0 from above).  Vacuum (p_atm = 0) is
@@ -126,64 +154,75 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: str 
     kP = float(gj.critical_pressure_ratio(gam))
     rho0 = float(gf.initial_density(r.p0, r.R, r.T0, r.molar_mass))
 
-    def exit_state(rho, P, choked):
+    # subsonic: the rates in terms of the excess pressure e = P - P_A (chapter 4), which the
+    # state carries, so that they keep every digit as P -> P_A
+    def exit_state(rho, P, choked, e):
         if choked:
             v = float(gj.exit_velocity_choked(P, gam, rho))
             return v, float(gj.exit_density_choked(gam, rho)), kP * P
-        Pc = max(P, PA)
-        with np.errstate(invalid="ignore"):      # sqrt of a rounding-negative 0 at P = P_A
-            v = float(np.nan_to_num(gj.exit_velocity_subsonic(Pc, PA, gam, rho)))
-        return v, float(gj.exit_density_subsonic(Pc, PA, gam, rho)), PA
+        e = max(e, 0.0)
+        v = float(gj.exit_velocity_subsonic_excess(PA, gam, rho, e))
+        return v, float(gj.exit_density_subsonic(PA + e, PA, gam, rho)), PA
 
-    def accel(rho, P, choked):
-        v, rho_e, P_e = exit_state(rho, P, choked)
+    def accel(rho, P, choked, e=None):
+        v, rho_e, P_e = exit_state(rho, P, choked, e)
         F = float(gf.momentum_thrust(S, rho_e, v))
         if r.pressure_thrust:
             F += float(gf.pressure_thrust(PA, P_e, S))
         return float(gf.acceleration(F, r.dry_mass, V0, r.g, rho))
 
-    def rates(rho, P, choked):
+    def rates(rho, P, choked, e=None):
         if choked:
             drho = float(gj.density_rate_choked(P, S, V0, gam, rho))
             dP = float(gj.pressure_rate_choked_consistent(P, S, V0, gam, rho) if r.consistent_energy
                        else gj.pressure_rate_choked(P, PA, S, V0, gam, rho))
         else:
-            Pc = max(P, PA)
-            with np.errstate(invalid="ignore"):
-                drho = float(np.nan_to_num(gj.density_rate_subsonic(Pc, PA, S, V0, gam, rho)))
-                dP = float(np.nan_to_num(gj.pressure_rate_subsonic(Pc, PA, S, V0, gam, rho)))
+            e = max(e, 0.0)
+            drho = float(gj.density_rate_subsonic_excess(PA, S, V0, gam, rho, e))
+            dP = float(gj.pressure_rate_subsonic_excess(PA, S, V0, gam, rho, e))
         return drho, dP
 
-    lifted = [False]
+    # The state is (ln ρ, ln P, V, X) while choked: the blowdown decays like an exponential,
+    # which the logarithms make smooth for the stepper (and keep positive) however far it
+    # goes (vacuum).  Once subsonic it is (ρ, P - P_A, V, X): the excess pressure itself, so
+    # that the end of thrust, P -> P_A, keeps every digit.
+    def vessel(y, choked):
+        """(ρ, P, e) of a state."""
+        if choked:
+            return np.exp(y[0]), np.exp(y[1]), None
+        return y[0], PA + y[1], y[1]
 
-    # the state is (ln ρ, ln P, V, X): the blowdown decays like an exponential, which the
-    # logarithms make smooth for the stepper (and keep positive) however far it goes
-    def rhs(choked):
+    def rhs(choked, flying):
         def f(t, y):
-            rho, P = np.exp(y[0]), np.exp(y[1])
-            V, X = y[2], y[3]
-            drho, dP = rates(rho, P, choked)
-            a = accel(rho, P, choked)
-            if not lifted[0]:
-                if a > 0:
-                    lifted[0] = True
-                elif V <= 0 and X <= 0:
-                    a = 0.0
-            return [drho / rho, dP / P, a, V]
+            rho, P, e = vessel(y, choked)
+            drho, dP = rates(rho, P, choked, e)
+            a = accel(rho, P, choked, e) if flying else 0.0
+            if choked:
+                return [drho / rho, dP / P, a, y[2]]
+            return [drho, dP, a, y[2]]
         return f
 
     def switch(t, y):                      # P* = P_A: the exit turns subsonic
         return kP * np.exp(y[1]) - PA
     switch.terminal, switch.direction = True, -1
 
-    def done(t, y):
-        return np.exp(y[1]) - PA * (1 + end_margin)
+    P_sub = min(r.p0, PA / kP)             # where the subsonic stretch starts
+
+    def done(t, y):                        # subsonic state: y[1] = P - P_A
+        return y[1] - end_margin * (P_sub - PA)
     done.terminal, done.direction = True, -1
 
     def top(t, y):                         # V = 0 from above: an apex within the burn
         return y[2]
     top.direction = -1
     top.terminal = PA == 0                 # in vacuum the apex ends the computation
+
+    def lift_for(choked):                  # the net force turns upward: lift-off
+        def lift(t, y):
+            rho, P, e = vessel(y, choked)
+            return accel(rho, P, choked, e)
+        lift.terminal, lift.direction = True, 1
+        return lift
 
     # in vacuum the jet never ends; past the point where the impulse it has left (the
     # closed-form impulse of a vacuum blowdown from the current state, chapter 5) would
@@ -200,60 +239,67 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14, method: str 
         return impulse_left(y[0], y[1]) / r.dry_mass - 1e-15 * J_start / M_start
     spent.terminal, spent.direction = True, -1
 
-    y = np.array([np.log(rho0), np.log(r.p0), 0.0, 0.0])
+    # stretches joined at located events: choked/subsonic, on the pad/in flight (so that no
+    # trial stage of a step can lift the rocket off early)
+    choked = kP * r.p0 > PA
     t = 0.0
-    nfev = 0
-    lifted[0] = accel(rho0, r.p0, kP * r.p0 > PA) > 0
-    choke_t = 0.0
-    tops = []
-    sols = []
+    y = np.array([np.log(rho0), np.log(r.p0), 0.0, 0.0] if choked
+                 else [rho0, r.p0 - PA, 0.0, 0.0])
+    flying = accel(rho0, r.p0, choked, r.p0 - PA) > 0
+    nfev, choke_t, tops, sols = 0, 0.0, [], []
     t_max = 1e7                            # the terminal events end it long before
-    if kP * r.p0 > PA:
-        events = (switch, top) + ((spent,) if PA == 0 else ())
-        sol = solve_ivp(rhs(True), (t, t_max), y, method=method, rtol=rtol, atol=atol,
-                        events=events, dense_output=dense)
+    while True:
+        named = {"end": switch if choked else done, "top": top}
+        if not flying:
+            named["lift"] = lift_for(choked)
+        if PA == 0:
+            named["spent"] = spent
+        sol = solve_ivp(rhs(choked, flying), (t, t_max), y, method=method, rtol=rtol,
+                        atol=atol, events=tuple(named.values()), dense_output=dense)
         nfev += sol.nfev
         sols.append(sol)
-        tops += list(zip(sol.t_events[1], sol.y_events[1]))
-        if PA == 0:
-            if sol.t_events[1].size:
-                ta, ya = float(sol.t_events[1][0]), sol.y_events[1][0]
-            elif sol.t_events[2].size:     # coast from where the jet's impulse is spent
-                te, ye = float(sol.t_events[2][0]), sol.y_events[2][0]
-                up = max(float(ye[2]), 0.0)
-                ta, ya = te + up / r.g, [0, 0, 0, float(ye[3]) + up**2 / (2 * r.g)]
-            else:
-                raise RuntimeError(f"solve_ivp: no apex in vacuum ({sol.message})")
-            out = dict(burnout_t=ta, burnout_velocity=0.0, burnout_height=float(ya[3]),
-                       apex_t=ta, apex_height=float(ya[3]), choke_t=np.inf, nfev=nfev)
-            if dense:
-                out["solutions"] = sols
-            return out
-        if not sol.t_events[0].size:
-            raise RuntimeError("solve_ivp: the choked phase did not end")
-        t, y = float(sol.t_events[0][0]), sol.y_events[0][0]
-        choke_t = t
-    sol = solve_ivp(rhs(False), (t, t_max), y, method=method, rtol=rtol, atol=atol,
-                    events=(done, top), dense_output=dense)
-    nfev += sol.nfev
-    sols.append(sol)
-    tops += list(zip(sol.t_events[1], sol.y_events[1]))
-    if not sol.t_events[0].size:
-        raise RuntimeError("solve_ivp: the thrust did not end")
-    t, (ln_rho, ln_P, V, X) = float(sol.t_events[0][0]), sol.y_events[0][0]
-    rho, P = np.exp(ln_rho), np.exp(ln_P)
+        hits = dict(zip(named, zip(sol.t_events, sol.y_events)))
+        if flying:
+            tops += list(zip(*hits["top"]))
+        fired = [k for k, (te, _) in hits.items() if te.size and named[k].terminal]
+        if not fired:
+            raise RuntimeError(f"solve_ivp: the burn did not end ({sol.message})")
+        what = fired[0]
+        t, y = float(hits[what][0][0]), hits[what][1][0]
+        if what == "lift":
+            flying = True
+        elif what == "end" and choked:
+            choked, choke_t = False, t
+            y = np.array([np.exp(y[0]), np.exp(y[1]) - PA, y[2], y[3]])
+        else:
+            break
+    if PA == 0:                            # vacuum: the apex, or a coast once spent
+        if what == "top":
+            ta, ha = t, float(y[3])
+        else:
+            up = max(float(y[2]), 0.0)
+            ta, ha = t + up / r.g, float(y[3]) + up**2 / (2 * r.g)
+            if not flying:
+                ta, ha = 0.0, 0.0
+        out = dict(burnout_t=ta, burnout_velocity=0.0, burnout_height=ha, apex_t=ta,
+                   apex_height=ha, choke_t=np.inf, nfev=nfev)
+        if dense:
+            out["solutions"] = sols
+        return out
+    rho, P, e = vessel(y, False)
+    V, X = y[2], y[3]
     # the last stretch to P = P_A: there P - P_A ∝ τ² (τ = t_b - t), and so is the thrust
-    drho, dP = rates(rho, P, False)
-    dt = 2 * (P - PA) / abs(dP)
+    drho, dP = rates(rho, P, False, e)
+    dt = 2 * e / abs(dP)
     tb, Vb, Xb = t + dt, V, X
-    if lifted[0]:
-        push = accel(rho, P, False) + r.g          # thrust / mass at the event
+    if flying:
+        push = accel(rho, P, False, e) + r.g       # thrust / mass at the event
         Vb, Xb = V + (push / 3 - r.g) * dt, X + V * dt + (push / 4 - r.g / 2) * dt**2
     up = max(Vb, 0.0)
     apex_t, apex_h = tb + up / r.g, Xb + up**2 / (2 * r.g)
-    if Vb < 0 and tops:                    # the apex came before the end of thrust
-        ta, ya = max(tops, key=lambda e: e[1][3])
-        apex_t, apex_h = float(ta), float(ya[3])
+    highest = max(tops, key=lambda e: e[1][3], default=None)
+    if highest is not None and (Vb <= 0 or highest[1][3] > apex_h):   # an apex in the burn
+        apex_t, apex_h = float(highest[0]), float(highest[1][3])
     out = dict(burnout_t=tb, burnout_velocity=float(Vb), burnout_height=float(Xb),
                apex_t=float(apex_t), apex_height=float(apex_h), choke_t=choke_t, nfev=nfev)
     if dense:

@@ -225,10 +225,12 @@ def _level(q, nodes):
 
     def solve(level, idx):
         pw = Powered(_phases(q, idx), grid, level)
-        apex_t, apex_h, _, _ = pw.apex(q["g"][idx], q["lifts"][idx])
+        g = q["g"][idx]
+        apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
         return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
                     apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad,
-                    V_scale=pw.V_scale, X_scale=pw.X_scale)
+                    V_scale=np.maximum(pw.V_scale, g * pw.t_b),
+                    X_scale=np.maximum(pw.X_scale, g * pw.t_b**2 / 2))
     return solve
 
 

@@ -200,7 +200,8 @@ def test_pressure_is_the_closed_form_function_of_density(consistent):
     assert np.allclose(P, closed, rtol=1e-10)
     # subsonic: isentropic from the switch on
     t2 = np.linspace(ref["choke_t"], sub_sol.t[-1], 50)
-    rho2, P2 = np.exp(sub_sol.sol(t2)[:2])
+    rho2, dP2 = sub_sol.sol(t2)[:2]                  # then ρ and P - P_A
+    P2 = r.p_atm + dP2
     assert np.allclose(P2 / rho2**r.gamma, P2[0] / rho2[0]**r.gamma, rtol=1e-10)
 
 

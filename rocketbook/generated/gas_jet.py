@@ -5,7 +5,7 @@ Every function here was derived and verified in book/04-gas-jet.ipynb; change th
 chapter and run `make codegen`, never this file."""
 import numpy
 
-__all__ = ['choking_pressure', 'critical_density_ratio', 'critical_pressure_ratio', 'critical_speed_ratio', 'critical_temperature_ratio', 'density_rate', 'density_rate_choked', 'density_rate_subsonic', 'exit_density_choked', 'exit_density_subsonic', 'exit_pressure_choked', 'exit_temperature_choked', 'exit_temperature_subsonic', 'exit_velocity_choked', 'exit_velocity_subsonic', 'internal_energy_power', 'kinetic_power', 'pressure_rate', 'pressure_rate_choked', 'pressure_rate_choked_consistent', 'pressure_rate_subsonic', 'stream_mass_flux', 'work_power']
+__all__ = ['choking_pressure', 'critical_density_ratio', 'critical_pressure_ratio', 'critical_speed_ratio', 'critical_temperature_ratio', 'density_rate', 'density_rate_choked', 'density_rate_subsonic', 'density_rate_subsonic_excess', 'exit_density_choked', 'exit_density_subsonic', 'exit_pressure_choked', 'exit_temperature_choked', 'exit_temperature_subsonic', 'exit_velocity_choked', 'exit_velocity_subsonic', 'exit_velocity_subsonic_excess', 'internal_energy_power', 'kinetic_power', 'pressure_rate', 'pressure_rate_choked', 'pressure_rate_choked_consistent', 'pressure_rate_subsonic', 'pressure_rate_subsonic_excess', 'stream_mass_flux', 'work_power']
 
 
 def choking_pressure(P_A, gamma):
@@ -124,6 +124,23 @@ def density_rate_subsonic(P, P_A, S, V_0, gamma, rho):
     return -numpy.sqrt(2)*numpy.sqrt(P)*S*_c0**_c1*numpy.sqrt(gamma)*numpy.sqrt(rho)*numpy.sqrt((1 - _c0**(_c1*_c2))/_c2)/V_0
 
 
+def density_rate_subsonic_excess(P_A, S, V_0, gamma, rho, e_A):
+    r"""d rho/dt with the subsonic exit, in terms of e_A = P - P_A.
+
+    Paper eq. (5-3′).
+
+    .. math::
+
+        F(P, \rho) = - \frac{\sqrt{2} S \sqrt{\gamma} \sqrt{\rho} \left(\frac{P_{A}}{P_{A} + e_{A}}\right)^{\frac{1}{\gamma}} \sqrt{- \frac{\operatorname{expm}_{1}{\left(\frac{\left(1 - \gamma\right) \operatorname{log1p}{\left(\frac{e_{A}}{P_{A}} \right)}}{\gamma} \right)}}{\gamma - 1}} \sqrt{P_{A} + e_{A}}}{V_{0}}
+
+    Arguments (SI units): P_A, S, V_0, gamma, rho, e_A.
+    """
+    _c0 = P_A + e_A
+    _c1 = gamma**(-1.0)
+    _c2 = gamma - 1
+    return -numpy.sqrt(2)*S*numpy.sqrt(_c0)*numpy.sqrt(gamma)*numpy.sqrt(rho)*(P_A/_c0)**_c1*numpy.sqrt(-numpy.expm1(-_c1*_c2*numpy.log1p(e_A/P_A))/_c2)/V_0
+
+
 def exit_density_choked(gamma, rho):
     r"""Jet density of the choked exit: the critical density.
 
@@ -223,6 +240,21 @@ def exit_velocity_subsonic(P, P_A, gamma, rho):
     return numpy.sqrt(2)*numpy.sqrt(P)*numpy.sqrt(gamma)*numpy.sqrt((1 - (P_A/P)**(_c0/gamma))/_c0)/numpy.sqrt(rho)
 
 
+def exit_velocity_subsonic_excess(P_A, gamma, rho, e_A):
+    r"""Jet speed with the exit at P_A, written with the excess pressure e_A = P - P_A, free of rounding as P approaches P_A.
+
+    Paper eq. (5-1′).
+
+    .. math::
+
+        v = \frac{\sqrt{2} \sqrt{\gamma} \sqrt{- \frac{\operatorname{expm}_{1}{\left(\frac{\left(1 - \gamma\right) \operatorname{log1p}{\left(\frac{e_{A}}{P_{A}} \right)}}{\gamma} \right)}}{\gamma - 1}} \sqrt{P_{A} + e_{A}}}{\sqrt{\rho}}
+
+    Arguments (SI units): P_A, gamma, rho, e_A.
+    """
+    _c0 = gamma - 1
+    return numpy.sqrt(2)*numpy.sqrt(gamma)*numpy.sqrt(-numpy.expm1(-_c0*numpy.log1p(e_A/P_A)/gamma)/_c0)*numpy.sqrt(P_A + e_A)/numpy.sqrt(rho)
+
+
 def internal_energy_power(R, S, T_e, gamma, m_0, rho_e, v):
     r"""Rate at which the jet carries internal energy out of the vessel [J/s].
 
@@ -312,6 +344,23 @@ def pressure_rate_subsonic(P, P_A, S, V_0, gamma, rho):
     _c0 = gamma**(-1.0)
     _c1 = P**_c0
     return -numpy.sqrt(2)*P*P_A**_c0*S*gamma**(3/2)*numpy.sqrt((P - P_A**(1 - _c0)*_c1)/(gamma - 1))/(V_0*_c1*numpy.sqrt(rho))
+
+
+def pressure_rate_subsonic_excess(P_A, S, V_0, gamma, rho, e_A):
+    r"""dP/dt with the subsonic exit, in terms of e_A = P - P_A.
+
+    Paper eq. (5-5′).
+
+    .. math::
+
+        G(P, \rho) = - \frac{\sqrt{2} S \gamma^{\frac{3}{2}} \left(\frac{P_{A}}{P_{A} + e_{A}}\right)^{\frac{1}{\gamma}} \sqrt{- \frac{\operatorname{expm}_{1}{\left(\frac{\left(1 - \gamma\right) \operatorname{log1p}{\left(\frac{e_{A}}{P_{A}} \right)}}{\gamma} \right)}}{\gamma - 1}} \left(P_{A} + e_{A}\right)^{\frac{3}{2}}}{V_{0} \sqrt{\rho}}
+
+    Arguments (SI units): P_A, S, V_0, gamma, rho, e_A.
+    """
+    _c0 = P_A + e_A
+    _c1 = gamma**(-1.0)
+    _c2 = gamma - 1
+    return -numpy.sqrt(2)*S*_c0**(3/2)*gamma**(3/2)*(P_A/_c0)**_c1*numpy.sqrt(-numpy.expm1(-_c1*_c2*numpy.log1p(e_A/P_A))/_c2)/(V_0*numpy.sqrt(rho))
 
 
 def stream_mass_flux(P, gamma, rho, v):

@@ -1,0 +1,183 @@
+"""Property-based tests over the accuracy contract's whole domain (hypothesis).
+
+Rockets are drawn over the domain the models promise relative 1e-9 on (rocketbook.water and
+rocketbook.gas, "Accuracy contract"): initial pressures up to 20 bar, any outside pressure
+from vacuum up, fill 0.01-0.99, mass ratios up to 10⁴, nozzles up to half the bottle, γ from
+1.05 to 1.67.  Each is flown and checked against the independent time-stepping solutions of
+rocketbook.reference (SciPy's solve_ivp, which shares the physics but no numerics) to 1e-8 of
+each quantity's scale, plus invariants that need no reference: no NaN or inf in any series,
+no warning escapes ``fly()`` or ``sweep``, the apex is at least the burnout height, the
+reported error estimate meets the contract, and a refused input names its parameter.
+
+Profiles (tests/conftest.py): ``ci`` (the default, in ``make test``: a fixed, derandomized set
+of examples, so that a red run is reproducible) and ``fuzz`` (``make fuzz``: many more,
+random).
+"""
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, note, settings
+from hypothesis import strategies as st
+
+import rocketbook as rb
+from rocketbook import integrate
+from rocketbook.reference import gas_solve_ivp, water_solve_ivp
+
+TOL = 1e-8          # against the references (themselves good to ~1e-10 of these scales)
+CONTRACT = 1e-9
+
+
+def log_uniform(lo, hi):
+    return st.floats(math.log(lo), math.log(hi)).map(math.exp)
+
+
+@st.composite
+def water_rockets(draw):
+    vacuum = draw(st.booleans())
+    p_atm = 0.0 if vacuum else draw(st.floats(1e4, 1.2e5))
+    p0 = draw(st.floats(max(p_atm, 1e4) * 1.001 + 100.0, 20e5))
+    bottle_area = draw(log_uniform(1e-3, 2e-2))
+    length = draw(st.floats(0.1, 1.0))
+    fill = draw(st.floats(0.01, 0.99))
+    rho = draw(st.floats(500.0, 2000.0))
+    water = rho * bottle_area * length * fill
+    mass_ratio = draw(log_uniform(1.01, 1e4))            # (M0 + water) / M0
+    return rb.WaterRocket(
+        p0=p0, fill=fill, p_atm=p_atm, bottle_area=bottle_area, length=length,
+        nozzle_area=bottle_area * draw(log_uniform(1e-3, 0.5)),
+        dry_mass=water / (mass_ratio - 1), T0=draw(st.floats(200.0, 400.0)),
+        gamma=draw(st.floats(1.05, 1.67)), rho=rho, g=draw(st.floats(1.0, 25.0)))
+
+
+@st.composite
+def gas_rockets(draw):
+    vacuum = draw(st.booleans())
+    p_atm = 0.0 if vacuum else draw(st.floats(1e4, 1.2e5))
+    p0 = draw(st.floats(max(p_atm, 1e4) * 1.001 + 100.0, 20e5))
+    volume = draw(log_uniform(1e-4, 1e-2))
+    gamma = draw(st.floats(1.05, 1.67))
+    molar_mass = draw(st.floats(0.002, 0.05))
+    T0 = draw(st.floats(200.0, 400.0))
+    gas = molar_mass * p0 / (8.31 * T0) * volume
+    mass_ratio = draw(log_uniform(1.01, 1e4))
+    return rb.GasRocket(
+        p0=p0, p_atm=p_atm, volume=volume,
+        nozzle_area=volume**(2 / 3) * draw(log_uniform(1e-3, 0.5)),
+        dry_mass=gas / (mass_ratio - 1), T0=T0, gamma=gamma, molar_mass=molar_mass,
+        g=draw(st.floats(1.0, 25.0)), consistent_energy=draw(st.booleans()),
+        pressure_thrust=draw(st.booleans()))
+
+
+def fly_strictly(rocket):
+    """fly() with every warning an error: none may escape."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return rocket.fly()
+
+
+def scales(f):
+    """Each quantity's scale, as in the contract: its size, and at least what gravity alone
+    gives over the burn (g t_b, g t_b²/2) for velocities and heights."""
+    t = max(f.burnout.t, f.apex.t, 1e-300)
+    gt = f.g * f.burnout.t
+    V = max(float(np.max(np.abs(f.velocity))), abs(f.burnout.velocity), gt, 1e-300)
+    X = max(float(np.max(np.abs(f.height))), abs(f.apex.height), gt * f.burnout.t / 2,
+            1e-300)
+    return dict(burnout_t=t, apex_t=t, burnout_velocity=V, burnout_height=X, apex_height=X)
+
+
+def check_invariants(f):
+    for name, series in f.series().items():
+        assert np.all(np.isfinite(series)), name
+    assert np.all(np.diff(f.t) >= 0)
+    assert f.apex.height >= f.burnout.height - 1e-12 * scales(f)["burnout_height"]
+    assert f.error_estimate is not None and f.error_estimate <= CONTRACT
+
+
+def compare(f, ref, keys=integrate.QUANTITIES):
+    sc = scales(f)
+    got = dict(burnout_t=f.burnout.t, burnout_velocity=f.burnout.velocity,
+               burnout_height=f.burnout.height, apex_t=f.apex.t, apex_height=f.apex.height)
+    for key in keys:
+        note(f"{key}: model {got[key]!r}, reference {ref[key]!r}")
+        assert abs(got[key] - ref[key]) <= TOL * sc[key], key
+
+
+COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@settings(**COMMON)
+@given(water_rockets())
+def test_water_against_solve_ivp(rocket):
+    f = fly_strictly(rocket)
+    check_invariants(f)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")              # the reference may warn; it is not tested
+        ref = water_solve_ivp(rocket)
+    compare(f, ref)
+
+
+@settings(**COMMON)
+@given(gas_rockets())
+def test_gas_against_solve_ivp(rocket):
+    f = fly_strictly(rocket)
+    check_invariants(f)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ref = gas_solve_ivp(rocket)
+    # in vacuum the jet never ends and the two cut the powered phase differently: the apex
+    # is the comparable result
+    keys = ("apex_t", "apex_height") if rocket.p_atm == 0 else integrate.QUANTITIES
+    compare(f, ref, keys)
+
+
+@settings(**COMMON)
+@given(st.lists(water_rockets(), min_size=2, max_size=6))
+def test_water_sweep_agrees_with_fly_and_stays_silent(rockets):
+    base = rockets[0]
+    params = {k: np.array([getattr(r, k) for r in rockets]) for k in base.params()}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        swept = rb.sweep(base, **params)
+    for r, h in zip(rockets, swept):
+        assert np.isfinite(h)
+        assert h == pytest.approx(fly_strictly(r).apex.height, rel=1e-10, abs=1e-12)
+
+
+@settings(**COMMON)
+@given(st.lists(gas_rockets(), min_size=2, max_size=6))
+def test_gas_sweep_agrees_with_fly_and_stays_silent(rockets):
+    base = rockets[0]
+    params = {k: np.array([getattr(r, k) for r in rockets]) for k in base.params()}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        swept = rb.sweep(base, **params)
+    for r, h in zip(rockets, swept):
+        assert np.isfinite(h)
+        assert h == pytest.approx(fly_strictly(r).apex.height, rel=1e-10, abs=1e-12)
+
+
+BAD_VALUES = st.sampled_from([float("nan"), float("inf"), -float("inf"), -1.0, 0.0])
+
+
+@settings(**COMMON)
+@given(st.sampled_from(sorted(rb.WaterRocket().params())), BAD_VALUES)
+def test_water_refuses_bad_input_naming_the_parameter(name, value):
+    if name == "p_atm" and value == 0.0:
+        value = 2e6                                   # vacuum is valid; above p0 is not
+    with pytest.raises(ValueError, match=rf"\b{name}\b"):
+        rb.WaterRocket(**{name: value})
+
+
+@settings(**COMMON)
+@given(st.sampled_from(sorted(k for k, v in rb.GasRocket().params().items()
+                              if not isinstance(v, bool))), BAD_VALUES)
+def test_gas_refuses_bad_input_naming_the_parameter(name, value):
+    if name == "p_atm" and value == 0.0:
+        value = 2e6
+    with pytest.raises(ValueError, match=rf"\b{name}\b"):
+        rb.GasRocket(**{name: value})
