@@ -51,6 +51,17 @@ bounds the error of the returned (finer) result with a wide margin; the models p
 MAX_LEVEL = 10
 """Most halvings of every panel before :class:`ConvergenceError` is raised."""
 
+CONTRACT = 1e-9
+"""What the models promise: the relative error of every burnout and apex value, each against
+its scale (see :func:`scales`), over :data:`DOMAIN`.  tests/test_properties.py checks it
+against independent time-stepping solutions; chapter 6 states it and shows the hardest cases."""
+
+DOMAIN = dict(p0_bar=20, fill_lo=0.01, fill_hi=0.99, ratio=1e4, nozzle=0.5, gamma_lo=1.05,
+              gamma_hi=1.67)
+"""Where :data:`CONTRACT` holds: initial pressures up to 20 bar and any outside pressure down
+to vacuum; water fractions 0.01-0.99; mass ratios (start over dry) up to 10⁴; nozzles up to
+half the bottle's cross-section (for the gas rocket: half of V0^(2/3)); γ from 1.05 to 1.67."""
+
 QUANTITIES = ("burnout_t", "burnout_velocity", "burnout_height", "apex_t", "apex_height")
 """The results every model reports and :func:`converge` estimates."""
 
