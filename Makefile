@@ -15,7 +15,7 @@ export PYTHONHASHSEED := 0
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
-.PHONY: all venv book test lab codegen bench clean help
+.PHONY: all venv book test fuzz lab codegen bench clean help
 
 all: book
 
@@ -24,6 +24,7 @@ help:
 	@echo "make test     run tests/ and every book/*.ipynb under nbval"
 	@echo "make lab      JupyterLab on book/ (edit a chapter's parameters cell, rerun)"
 	@echo "make codegen  re-execute deriving chapters, writing rocketbook/generated/"
+	@echo "make fuzz     long property-based run of the accuracy contract (hypothesis)"
 	@echo "make bench    performance benchmark (python -m rocketbook.bench)"
 	@echo "make clean    remove .venv, the build and caches"
 
@@ -48,6 +49,11 @@ book: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -n 2 --dist loadfile
 
+# The property tests of the accuracy contract, many random examples instead of the fixed set
+# `make test` runs; hypothesis keeps what it finds in .hypothesis/ and replays it next time.
+fuzz: $(STAMP)
+	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -n 2 tests/test_properties.py
+
 lab: $(STAMP)
 	$(VENV)/bin/jupyter lab --notebook-dir=book $(if $(filter 0,$(shell id -u)),--allow-root)
 
@@ -58,5 +64,5 @@ bench: $(STAMP)
 	$(PY) -m rocketbook.bench
 
 clean:
-	rm -rf $(VENV) book/_build book/jupyter_execute jupyter_execute .jupyter_cache book/.jupyter_cache .pytest_cache
+	rm -rf $(VENV) book/_build book/jupyter_execute jupyter_execute .jupyter_cache book/.jupyter_cache .pytest_cache .hypothesis
 	find . -path ./.git -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints \) -type d -prune -exec rm -rf {} +

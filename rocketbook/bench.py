@@ -60,6 +60,19 @@ def water_cases(report):
            f"max rel. error vs solve_ivp(rtol=1e-12): {book_err:.1e}")
     report(f"water: same sweep, solve_ivp loop (DOP853, rtol={rtol:g}, error {err:.1e})", loop,
            f"rb.sweep is {loop / sweep:.0f}x faster")
+    # what the error estimate and refinement cost: the same sweep on one fixed rule
+    from rocketbook import water
+    params = {**rocket.params(), "fill": fills, "p0": pressures}
+    flat = dict(zip(params, (np.ravel(a) for a in np.broadcast_arrays(
+        *(np.asarray(v, dtype=float) for v in params.values())))))
+    fixed = best_time(lambda: water._solve(dict(flat), nodes=water.NODES), number=3)
+    report("water: same sweep, one fixed rule (no error estimate)", fixed,
+           f"the estimate costs {sweep / fixed:.1f}x")
+    light = rocket.replace(dry_mass=1e-4)
+    hard = best_time(lambda: rb.sweep(light, fill=fills, p0=pressures), number=3)
+    est = float(np.max(rb.sweep(light, fill=fills, p0=pressures, quantity="error_estimate")))
+    report("water: same sweep, dry mass 0.1 g (pole of 1/M beside the end of the water)",
+           hard, f"largest error estimate {est:.0e}; {hard / sweep:.1f}x the paper's bottle")
     if importlib.util.find_spec("rocketbook.basic") is None:
         return
     from rocketbook import basic

@@ -18,18 +18,31 @@ and height are nested integrals over ρ,
 
     t = ∫ dρ / |F(P(ρ), ρ)|,   V = ∫ a dt,   X = ∫ V dt,
 
-evaluated spectrally (``rocketbook.integrate.GaussGrid``) like the water rocket's.  The choke
-point (P = P_A/0.528…) is an end of an interval, never a step.  Over the choked interval the
-variable is ln ρ (the integrands are sums of powers of ρ); over the subsonic one it is w with
-ρ = ρ_b + w², where ρ_b is the density at which the pressure is back at P_A: the jet speed
-vanishes like √(ρ - ρ_b) there, and the substitution cancels that square-root singularity
-exactly, so all integrands are analytic and the end of thrust is reached without a NaN.
+evaluated by the nested Gauss-Legendre quadrature of ``rocketbook.integrate`` on panels.  The
+choke point (P = P_A/0.528…) is a boundary between phases, never a step.  Over the choked phase
+the variable is ln ρ (the integrands are sums of powers of ρ), cut into panels of at most
+``MAX_LOG_SPAN``; over the subsonic one it is w with ρ = ρ_b + w², where ρ_b is the density at
+which the pressure is back at P_A: the jet speed vanishes like √(ρ - ρ_b) there, the
+substitution cancels that square-root singularity exactly, and the speed is computed from
+d = ρ - ρ_b = w² in chapter 5's rounding-free form (``exit_velocity_near_burnout``), so the end
+of thrust is reached with every digit and without a NaN.
+
+Accuracy contract: as for the water rocket (``rocketbook.water``; ``integrate.CONTRACT``,
+``DOMAIN``): relative 1e-9 in burnout time, velocity and height and in apex time and height,
+each against its scale, for initial pressures up to 20 bar, any outside pressure down to
+vacuum, mass ratios up to 10⁴, nozzles up to half of V0^(2/3), γ from 1.05 to 1.67, either
+option; every call carries an error estimate, refined until it is below
+``integrate.TOLERANCE`` or ``integrate.ConvergenceError`` is raised.
 
 Situations the paper's case does not meet, handled all the same:
 
-- ``p_atm = 0`` (vacuum): the exit stays choked and the blowdown never ends; its closed form
-  (chapter 5) bounds the apex time, the powered phase is integrated up to the apex (which comes
-  while the jet still runs), and ``burnout`` is reported at the apex;
+- ``p_atm = 0`` (vacuum): the exit stays choked and the blowdown never ends.  Its closed form
+  (chapter 5) bounds the apex time, and the impulse still to come from any state is again a
+  vacuum blowdown's, ∝ ρ^(1+q): the powered phase is integrated to the apex if that comes
+  first (``burnout`` is then reported at the apex), or else to where the impulse left would
+  change the velocity by less than 1e-15 of J/M_start, after which the rocket coasts
+  (``burnout`` is reported at that cut).  Without that cut a light rocket of a nearly
+  isothermal gas would reach densities that underflow long before its apex;
 - a thrust below the weight at the start: the rocket waits on its pad until the net force
   turns upward (``Flight.liftoff``), or never leaves it;
 - the rocket's velocity can fall to zero before the thrust ends (a heavy rocket): the apex is

@@ -225,6 +225,46 @@ class Phase:
     tag: object = None
 
 
+def turning_points(phase: Phase, samples: int = 129, most: int = 4,
+                   iterations: int = 55) -> np.ndarray:
+    """σ (rows, most) where the acceleration of a flight phase changes sign, padded with 1.
+
+    The velocity has its extrema there; used as panel edges, they give a short rise (a rocket
+    that barely lifts off and falls back) panels of its own instead of a sliver of one that
+    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by
+    bisection; the first ``most`` are kept.
+    """
+    s = np.linspace(-1.0, 1.0, samples)
+    rows = len(phase.left)
+
+    def accel(sig):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q, _ = phase.base(sig)
+            return phase.state(q, sig)[1]
+
+    a = accel(np.broadcast_to(s, (rows, samples)).copy())
+    sign = np.sign(np.nan_to_num(a))
+    change = (sign[:, :-1] * sign[:, 1:] < 0)
+    out = np.ones((rows, most))
+    if not change.any():
+        return out
+    rank = np.cumsum(change, axis=1) * change          # 1, 2, ... for each sign change
+    for k in range(1, most + 1):
+        has = (rank == k).any(axis=1)
+        if not has.any():
+            break
+        j = np.argmax(rank == k, axis=1)
+        lo, hi = s[j], s[j + 1]
+        a_lo = np.take_along_axis(a, j[:, None], 1)[:, 0]
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            a_mid = accel(mid[:, None])[:, 0]
+            same = np.sign(a_mid) == np.sign(a_lo)
+            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+        out[:, k - 1] = np.where(has, 0.5 * (lo + hi), 1.0)
+    return out
+
+
 class Powered:
     """The nested integrals t, V, X of a powered phase over its panels (see module docstring).
 
@@ -239,7 +279,10 @@ class Powered:
         parts = {key: [] for key in ("dtds", "dVds", "lo", "hi")}
         pad, owner = [], []
         for k, ph in enumerate(phases):
-            edges = refine(graded_edges(ph.left, ph.right, ph.pieces), level)
+            edges = graded_edges(ph.left, ph.right, ph.pieces)
+            if not ph.pad:                   # the extrema of V are panel edges too
+                edges = np.sort(np.concatenate([edges, turning_points(ph)], axis=1), axis=1)
+            edges = refine(edges, level)
             lo, hi = edges[:, :-1], edges[:, 1:]
             s = lo[..., None] + (hi - lo)[..., None] * (grid.nodes + 1) / 2   # (rows, P, n)
             rows, panels, n = s.shape
@@ -410,8 +453,8 @@ def estimate(coarse: dict, fine: dict) -> np.ndarray:
     return worst
 
 
-def converge(solve, rows: int, describe=None, tol: float = TOLERANCE,
-             max_level: int = MAX_LEVEL) -> dict:
+def converge(solve, rows: int, describe=None, tol: float | None = None,
+             max_level: int | None = None) -> dict:
     """Results of ``solve`` with an error estimate that meets ``tol`` for every row.
 
     ``solve(level, idx)`` returns a dict of (len(idx),) arrays, the :data:`QUANTITIES` and
@@ -419,9 +462,12 @@ def converge(solve, rows: int, describe=None, tol: float = TOLERANCE,
     Level 0 and 1 are compared for all rows; rows whose estimate exceeds ``tol`` are
     recomputed one level finer and compared with their previous result, and so on.  The
     returned dict holds the finest result of each row, plus ``error_estimate`` and ``level``.
-    ``describe(i)`` names row i in the :class:`ConvergenceError` raised when ``max_level`` is
+    ``tol`` and ``max_level`` default to :data:`TOLERANCE` and :data:`MAX_LEVEL` (read at
+    call time).  ``describe(i)`` names row i in the :class:`ConvergenceError` raised when ``max_level`` is
     not enough.
     """
+    tol = TOLERANCE if tol is None else tol
+    max_level = MAX_LEVEL if max_level is None else max_level
     idx = np.arange(rows)
     coarse, out = solve(0, idx), solve(1, idx)
     est = estimate(coarse, out)

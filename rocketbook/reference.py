@@ -89,14 +89,17 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     flying = accel(x0) > 0
     nfev, tops, sols = 0, [], []
     t_max = 1e7                               # the terminal events end it long before
+    # a short first step, so that a rise shorter than solve_ivp's own first guess is seen
+    # (the apex event needs V > 0 at some step before it turns negative)
+    first = 1e-8 * (x_end - x0) / max(speed(x0), 1e-300)
     while True:
         events = (done, top) if flying else (done, lift)
         sol = solve_ivp(rhs_for(flying), (t, t_max), y, method=method, rtol=rtol,
-                        atol=atol, events=events, dense_output=dense)
+                        atol=atol, events=events, dense_output=dense, first_step=first)
         nfev += sol.nfev
         sols.append(sol)
-        if flying:
-            tops += list(zip(sol.t_events[1], sol.y_events[1]))
+        if flying:                            # V = 0 at lift-off itself is no apex
+            tops += [(te, ye) for te, ye in zip(sol.t_events[1], sol.y_events[1]) if te > t]
         if sol.t_events[0].size:
             break
         if flying or not sol.t_events[1].size:
@@ -247,6 +250,10 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
                  else [rho0, r.p0 - PA, 0.0, 0.0])
     flying = accel(rho0, r.p0, choked, r.p0 - PA) > 0
     nfev, choke_t, tops, sols = 0, 0.0, [], []
+    # a short first step (see water_solve_ivp): 1e-8 of the time the start's outflow would
+    # take to empty the vessel
+    rho_dot0 = rates(rho0, r.p0, choked, r.p0 - PA)[0]
+    first = 1e-8 * rho0 / max(abs(rho_dot0), 1e-300)
     t_max = 1e7                            # the terminal events end it long before
     while True:
         named = {"end": switch if choked else done, "top": top}
@@ -255,10 +262,14 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
         if PA == 0:
             named["spent"] = spent
         sol = solve_ivp(rhs(choked, flying), (t, t_max), y, method=method, rtol=rtol,
-                        atol=atol, events=tuple(named.values()), dense_output=dense)
+                        atol=atol, events=tuple(named.values()), dense_output=dense,
+                        first_step=first)
         nfev += sol.nfev
         sols.append(sol)
+        # V = 0 at the start of a stretch (lift-off, t = 0) is no apex
+        late = [i for i, te in enumerate(sol.t_events[list(named).index("top")]) if te > t]
         hits = dict(zip(named, zip(sol.t_events, sol.y_events)))
+        hits["top"] = (hits["top"][0][late], hits["top"][1][late])
         if flying:
             tops += list(zip(*hits["top"]))
         fired = [k for k, (te, _) in hits.items() if te.size and named[k].terminal]

@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-QUANTITIES = ("apex_height", "apex_t", "burnout_t", "burnout_velocity", "burnout_height")
+QUANTITIES = ("apex_height", "apex_t", "burnout_t", "burnout_velocity", "burnout_height",
+              "error_estimate")
 
 
 def sweep(rocket, quantity: str = "apex_height", **arrays) -> np.ndarray:
@@ -13,8 +14,11 @@ def sweep(rocket, quantity: str = "apex_height", **arrays) -> np.ndarray:
     ``sweep(WaterRocket(), fill=np.linspace(0.05, 0.6, 100), p0=[[2e5], [3e5], [4e5]])``
     returns the apex heights as a (3, 100) array.  ``quantity`` is one of
     ``apex_height`` (default), ``apex_t``, ``burnout_t``, ``burnout_velocity``,
-    ``burnout_height``.  Every element is validated before anything is integrated: a bad
-    value raises ValueError naming the parameter.
+    ``burnout_height``, or ``error_estimate`` (the solver's estimate of the relative error of
+    those five, which every element meets: see the accuracy contract in rocketbook.water).
+    Every element is validated before anything is integrated: a bad value raises ValueError
+    naming the parameter; an element the solver cannot resolve raises
+    ``rocketbook.integrate.ConvergenceError``.
     """
     if quantity not in QUANTITIES:
         raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")

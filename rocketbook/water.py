@@ -9,12 +9,32 @@ How: the water phase is separable.  With σ a parameter running over the burn,
 
     t = ∫ (dx/dσ) / f(x) dσ,   V = ∫ a(x) dt,   X = ∫ V dt,
 
-where f = dx/dt (2-2′) and a = dV/dt (3-1′) are functions of x alone.  The jet speed vanishes
-like sqrt(x_e - x) where the air is back at P_A (x = x_e), which makes 1/f singular; the
-substitution x = x_e - w², linear in σ, cancels the singularity exactly (dx = -2w dw and
-f ∝ w), so all integrands are analytic and the Gauss-Legendre integrals of
-``rocketbook.integrate.GaussGrid`` converge exponentially.  A batch of rockets is one set of
-array operations, which is what ``rocketbook.sweep`` uses.
+where f = dx/dt (2-2′) and a = dV/dt (3-1′) are functions of x alone.  They are evaluated by
+the nested Gauss-Legendre quadrature of ``rocketbook.integrate`` on panels of x (or of w, below),
+graded towards the singular points the integrands have near the ends of the burn:
+
+- the jet speed vanishes like √(x_e - x) where the air is back at P_A (x = x_e); the
+  substitution x = x_e - w², linear in σ, cancels it exactly (dx = -2w dw and f ∝ w), and
+  there the speed is computed from d = x_e - x = w² in chapter 1's rounding-free form
+  (``surface_speed_near_stop``), so that the slow creep up to x_e keeps every digit;
+- 1/M(x) has a pole at x = L + M0/(ρ S1), just beyond the end of the water when the bottle is
+  light (M0 small against the water): the panels halve towards x = L until the pole is at
+  least a panel's length away;
+- the integrands are singular at x = 0, close to the start when the bottle is nearly full:
+  the panels are graded towards x0 the same way.
+
+Accuracy contract (``rocketbook.integrate.CONTRACT``, ``DOMAIN``): burnout time, velocity and
+height, apex time and height are within a relative 1e-9 of the exact solution of the model's
+equations, each against its scale (a velocity against the larger of the speed reached and
+g·t_b, a height against the larger of the height reached and g·t_b²/2), for initial pressures
+up to 20 bar, any outside pressure down to vacuum, fill 0.01-0.99, mass ratios (start over
+dry) up to 10⁴, nozzles up to half the bottle and γ from 1.05 to 1.67.  Every call estimates
+its error (the result against one on panels twice as large) and refines until the estimate is
+below ``integrate.TOLERANCE``, or raises ``integrate.ConvergenceError`` naming the rocket;
+``Flight.error_estimate`` reports it.  tests/test_properties.py checks the contract against
+the independent time-stepping solution (``rocketbook.reference``) over random rockets of the
+whole domain; chapter 6 shows the hardest cases.  A batch of rockets (``rocketbook.sweep``) is
+one set of array operations, with the same estimate for every rocket.
 
 Two situations the paper's case does not meet are handled:
 
@@ -22,7 +42,8 @@ Two situations the paper's case does not meet are handled:
   at x_e < L, and the water left on board coasts up with the rocket;
 - the initial thrust can be below the weight: the rocket then stays on its launch pad (it
   cannot sink into the ground) until the net force first turns upward (``Flight.liftoff``),
-  or never leaves it.
+  or never leaves it.  Once off the pad the model has no ground: a rocket whose thrust falls
+  below its weight while the jet still runs can sink below the pad (``Flight.notes`` says so).
 """
 from __future__ import annotations
 

@@ -28,9 +28,9 @@ from hypothesis import settings as _hypothesis_settings
 # Property tests (tests/test_properties.py): `ci`, the default, is what `make test` runs, a
 # fixed derandomized set of examples (a red run reproduces); `fuzz` (`make fuzz`) many more,
 # random, with hypothesis' example database in .hypothesis/ to replay what it finds.
-_hypothesis_settings.register_profile("ci", max_examples=25, derandomize=True, database=None,
+_hypothesis_settings.register_profile("ci", max_examples=200, derandomize=True, database=None,
                                       print_blob=True)
-_hypothesis_settings.register_profile("fuzz", max_examples=1500, print_blob=True)
+_hypothesis_settings.register_profile("fuzz", max_examples=5000, print_blob=True)
 _hypothesis_settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 # As the Makefile does, for runs of plain `pytest` too (kernels started by nbval inherit these).

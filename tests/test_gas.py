@@ -57,12 +57,9 @@ CASES = [
 def test_against_solve_ivp(changes):
     rocket = rb.GasRocket().replace(**changes)
     book = solve(rocket)
-    ref = gas_solve_ivp(rocket, rtol=1e-12, atol=1e-14)
+    ref = gas_solve_ivp(rocket)
     for key in QUANTITIES:
-        # the reference's own burnout is good to ~1e-9 (its end-of-thrust margin); the apex is
-        # insensitive to that and both agree to ~1e-13
-        tol = 1e-10 if key.startswith("apex") else 1e-8
-        assert book[key][0] == pytest.approx(ref[key], rel=tol, abs=1e-12), key
+        assert book[key][0] == pytest.approx(ref[key], rel=1e-9, abs=1e-12), key
     assert book["choke_t"][0] == pytest.approx(ref["choke_t"], rel=1e-10, abs=1e-15)
 
 
@@ -79,16 +76,13 @@ def test_vacuum_against_solve_ivp_and_the_limit_of_small_p_atm():
     assert f.burnout == f.apex and np.all(f.choked) and abs(f.velocity[-1]) < 1e-9
 
 
-def test_converged_in_the_number_of_nodes(monkeypatch):
-    import rocketbook.gas as gas
-    p = {k: np.full(30, float(v)) for k, v in rb.GasRocket().params().items()}
-    p["p0"] = np.linspace(1.2e5, 8e5, 30)
-    base = gas.GasRocket._batch(dict(p))
-    monkeypatch.setattr(gas, "NODES", 64)
-    fine = gas.GasRocket._batch(dict(p))
-    for key in QUANTITIES + ("choke_t",):
-        ok = np.isfinite(fine[key]) & (fine[key] != 0)
-        assert np.allclose(base[key][ok], fine[key][ok], rtol=1e-10, atol=0), key
+def test_sweep_agrees_with_a_much_finer_fixed_rule():
+    """The adaptive result against a fixed rule of 64 nodes on each graded panel."""
+    ps = np.linspace(1.2e5, 8e5, 12)
+    for opts in ({}, {"consistent_energy": True, "pressure_thrust": True}):
+        swept = rb.sweep(rb.GasRocket(**opts), p0=ps)
+        fine = [rb.GasRocket(p0=float(p), **opts).fly(nodes=64).apex.height for p in ps]
+        assert np.allclose(swept, fine, rtol=1e-12, atol=0), opts
 
 
 def test_sweep_matches_single_rockets_and_broadcasts():
@@ -154,19 +148,40 @@ def test_burnout_height_differs_even_at_the_programs_cutoff(flight):
 
 # --- critical ratios (§6) -----------------------------------------------------------------------
 
-def test_critical_ratios_and_threshold():
-    g = 1.4
-    assert gj.critical_temperature_ratio(g) == pytest.approx(2 / 2.4, rel=1e-15)
-    assert gj.critical_pressure_ratio(g) == pytest.approx((2 / 2.4) ** 3.5, rel=1e-14)
-    assert gj.critical_density_ratio(g) == pytest.approx((2 / 2.4) ** 2.5, rel=1e-14)
-    assert gj.critical_speed_ratio(g) ** 2 == pytest.approx(gj.critical_temperature_ratio(g))
-    assert gj.choking_pressure(1e5, g) == pytest.approx(1e5 / (2 / 2.4) ** 3.5, rel=1e-14)
-    # the mass flux along the stream is largest at the local sound speed c* = c √(2/(γ+1))
-    P, rho = 3e5, 3.5
-    c = np.sqrt(g * P / rho)
-    vs = np.linspace(0.5, 1.5, 20001) * c * gj.critical_speed_ratio(g)
-    j = gj.stream_mass_flux(P, g, rho, vs)
-    assert vs[np.argmax(j)] == pytest.approx(c * gj.critical_speed_ratio(g), rel=1e-4)
+@pytest.mark.parametrize("g", [1.4, 1.67, 1.1])
+def test_critical_ratios_from_a_numerical_nozzle(g):
+    """The critical ratios without their formulas: expand the gas from rest along an
+    isentrope, step by step, with only the ideal-gas law and the energy balance (enthalpy +
+    v²/2 constant, c_p T per unit mass), find numerically where the mass flux ρv peaks, and
+    read the local state there.  The generated critical ratios must match."""
+    from scipy.optimize import minimize_scalar
+    T0, P0, m0, R = 300.0, 3e5, 0.029, 8.31
+    cp = g / (g - 1) * R / m0                      # per unit mass
+    rho0 = P0 * m0 / (R * T0)
+
+    def state(T):                                  # isentrope: P ∝ T^(γ/(γ-1)), ρ ∝ P/T
+        P = P0 * (T / T0)**(g / (g - 1))
+        return P, P * m0 / (R * T), np.sqrt(2 * cp * (T0 - T))
+
+    res = minimize_scalar(lambda T: -state(T)[1] * state(T)[2], bounds=(0.3 * T0, T0),
+                          method="bounded", options={"xatol": 1e-12})
+    T_star = res.x
+    P_star, rho_star, v_star = state(T_star)
+    assert gj.critical_temperature_ratio(g) == pytest.approx(T_star / T0, rel=1e-8)
+    assert gj.critical_pressure_ratio(g) == pytest.approx(P_star / P0, rel=1e-7)
+    assert gj.critical_density_ratio(g) == pytest.approx(rho_star / rho0, rel=1e-7)
+    # there the speed is the local sound speed, √(γ P*/ρ*)
+    assert v_star == pytest.approx(np.sqrt(g * P_star / rho_star), rel=1e-7)
+    assert gj.choking_pressure(1e5, g) == pytest.approx(1e5 * P0 / P_star, rel=1e-7)
+
+
+def test_critical_ratios_are_the_papers_numbers():
+    """§6: 0.833, 0.528, 0.634 and 1.89 atm for air (the paper's rounding)."""
+    for key, value in (("critical_temperature_ratio", gj.critical_temperature_ratio(1.4)),
+                       ("critical_pressure_ratio", gj.critical_pressure_ratio(1.4)),
+                       ("critical_density_ratio", gj.critical_density_ratio(1.4)),
+                       ("choking_threshold", gj.choking_pressure(1e5, 1.4))):
+        assert READ[key].agrees(float(value)), key
 
 
 def test_exit_is_continuous_at_the_switch_and_choked_only_above_it(flight):

@@ -99,9 +99,10 @@ def test_entropy_of_the_vessel_gas():
 
 
 def test_typo_of_6_3_contradicts_the_stated_ratio():
+    from rocketbook.generated import gas_jet as gj
     g = sp.Rational(7, 5)
-    printed = float((2 / (g + 1)) ** (g * (g - 1)))
-    correct = float((2 / (g + 1)) ** (1 / (g - 1)))
+    printed = float((2 / (g + 1)) ** (g * (g - 1)))          # the paper's misprinted (6-3)
+    correct = float(gj.critical_density_ratio(1.4))         # chapter 4's derivation
     reading = paper.GAS_READINGS["critical_density_ratio"]
     assert reading.agrees(correct) and not reading.agrees(printed)
 

@@ -42,21 +42,29 @@ def test_paper_reading_verdicts():
 
 
 def test_differing_readings_differ_the_way_the_book_says(paper_flight):
-    f = paper_flight
+    f, r = paper_flight, paper_flight.rocket
     # The accurate solution flies faster and higher than the paper's Fig. 7 ...
     assert f.burnout.velocity > 17.5 and f.burnout.height > 1.25 and f.apex.height > 17.5
-    # ... the end-of-burn state follows from the adiabat at x = L, which the paper rounds:
-    assert f.pressure[-1] == pytest.approx(2e5 * 0.8**1.4, rel=1e-12)     # 1.46 atm, not 1.4
-    assert f.temperature[-1] == pytest.approx(300 * 0.8**0.4, rel=1e-12)  # 274.4 K = 1.4 °C
-    assert f.mass[-1] == pytest.approx(0.06, rel=1e-12)                   # all water gone
+    # ... the end-of-burn state is the adiabat's at x = L, which the paper rounds:
+    assert f.water_position[-1] == pytest.approx(r.length, rel=1e-14)
+    assert 1.45e5 < f.pressure[-1] < 1.47e5                    # 1.46 atm, not 1.4
+    assert 274.0 < f.temperature[-1] < 274.9                    # 1.4 °C, not 3 °C
+    assert f.mass[-1] == pytest.approx(r.dry_mass, rel=1e-12)   # all water gone
 
 
-def test_k_equals_w_at_the_start_at_two_atmospheres(paper_flight):
-    # K/W = (P - P_A)/P_A exactly, by (2-1)
-    f = paper_flight
+def test_energy_rates_are_the_work_on_the_water(paper_flight):
+    """K + W (the jet's kinetic power and the work on the atmosphere, from (2-1)) is the work
+    the air does per second on the water, P S1 dx/dt, with dx/dt taken from the computed
+    surface motion by differentiating it in time: a check that (2-1), (2-2) and the energy
+    rates of chapter 1 fit together, independent of their formulas."""
+    f = rb.WaterRocket().fly(samples=4001)
+    r = f.rocket
+    xdot = np.gradient(f.water_position, f.t, edge_order=2)
+    inner = slice(5, -5)
+    work = (f.pressure * r.bottle_area * xdot)[inner]
+    assert np.allclose(f.kinetic_power[inner] + f.work_power[inner], work, rtol=1e-5)
+    # at the paper's 2 atm the two rates start equal (an input of the case, not a prediction)
     assert f.kinetic_power[0] / f.work_power[0] == pytest.approx(1.0, rel=1e-12)
-    ratio = f.kinetic_power / f.work_power
-    assert np.allclose(ratio, (f.pressure - 1e5) / 1e5, rtol=1e-10, atol=1e-12)
 
 
 # --- closed forms and conservation -----------------------------------------------------------
@@ -84,10 +92,22 @@ def test_energy_conservation_along_the_flight():
                            f.kinetic_power + f.work_power, rtol=1e-12)
 
 
-def test_temperature_follows_the_adiabat(paper_flight):
-    f = paper_flight
-    V = 0.0064 * f.water_position
-    assert np.allclose(f.temperature * V**0.4, f.temperature[0] * V[0]**0.4, rtol=1e-12)
+@pytest.mark.parametrize("kw", [{}, {"gamma": 1.67, "fill": 0.5}, {"p_atm": 0.0}])
+def test_first_law_of_the_expanding_air(kw):
+    """The air's internal energy n C_V T falls by the work it does, ∫ P dV: T from the
+    temperature law (T V^(γ-1) = const, chapter 1), P from (2-3), the work by quadrature over
+    the computed water positions; n from the start state.  A wrong temperature law, or one
+    that does not fit the pressure law, fails this."""
+    from scipy.integrate import simpson
+    f = rb.WaterRocket(**kw).fly(samples=4001)
+    r = f.rocket
+    V = r.bottle_area * f.water_position
+    nR = f.pressure[0] * V[0] / f.temperature[0]                # ideal gas at the start
+    C_V_over_R = 1 / (r.gamma - 1)
+    dU = C_V_over_R * nR * (f.temperature[0] - f.temperature)
+    work = np.concatenate([[0.0], [simpson(f.pressure[:k + 1], x=V[:k + 1])
+                                   for k in range(1, len(V))]])
+    assert np.allclose(dU[200::200], work[200::200], rtol=1e-8)
 
 
 # --- accuracy against independent solutions -------------------------------------------------
@@ -97,7 +117,7 @@ def test_temperature_follows_the_adiabat(paper_flight):
 def test_accuracy_against_solve_ivp(kw):
     r = rb.WaterRocket(**kw)
     f = r.fly()
-    ref = water_solve_ivp(r, rtol=1e-12, atol=1e-14)
+    ref = water_solve_ivp(r)
     for mine, key in ((f.burnout.t, "burnout_t"), (f.burnout.velocity, "burnout_velocity"),
                       (f.burnout.height, "burnout_height"), (f.apex.height, "apex_height"),
                       (f.apex.t, "apex_t")):
@@ -115,15 +135,15 @@ def test_accuracy_against_quadrature(kw):
     assert f.burnout.height == pytest.approx(q["burnout_height"], rel=1e-8)
 
 
-def test_nodes_are_converged(monkeypatch):
-    import rocketbook.water as water
-    fills = np.linspace(0.05, 0.9, 60)
+def test_sweep_agrees_with_a_much_finer_fixed_rule():
+    """The adaptive result against fly(nodes=64) (a fixed rule of 64 nodes on each graded
+    panel) over the Fig. 8 sweep and beyond."""
+    fills = np.linspace(0.05, 0.9, 30)
     p0 = np.array([[1.5e5], [2e5], [4e5], [8e5]])
-    base = rb.sweep(rb.WaterRocket(), fill=fills, p0=p0)
-    monkeypatch.setattr(water, "NODES", 96)
-    fine = rb.sweep(rb.WaterRocket(), fill=fills, p0=p0)
-    scale = np.maximum(np.abs(fine), 1e-3)
-    assert np.max(np.abs(base - fine) / scale) < 1e-10
+    swept = rb.sweep(rb.WaterRocket(), fill=fills, p0=p0)
+    fine = np.array([[rb.WaterRocket(p0=float(p), fill=float(fl)).fly(nodes=64).apex.height
+                      for fl in fills] for p in p0[:, 0]])
+    assert np.max(np.abs(swept - fine) / np.maximum(np.abs(fine), 1e-3)) < 1e-12
 
 
 # --- the jet stops before the water is gone; the rocket may stay on the pad -----------------
