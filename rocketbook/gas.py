@@ -55,7 +55,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, converge, first_crossing, gauss_grid
+from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, solve
 from .parameters import Model, check, check_less
 
 MAX_LOG_SPAN = 3.0
@@ -353,10 +353,11 @@ def _prepare(p):
 
 
 def _level(q, nodes):
-    """solve(level, idx) for :func:`rocketbook.integrate.converge`."""
+    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge`: the results of the
+    rockets ``idx`` with every panel halved ``level`` times."""
     grid = gauss_grid(nodes)
 
-    def solve(level, idx):
+    def at_level(level, idx):
         pw = Powered(_phases(q, idx), grid, level)
         g = q["g"][idx]
         apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
@@ -365,7 +366,7 @@ def _level(q, nodes):
                     apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad, choke_t=choke_t,
                     V_scale=np.maximum(pw.V_scale, g * pw.t_b),
                     X_scale=np.maximum(pw.X_scale, g * pw.t_b**2 / 2))
-    return solve
+    return at_level
 
 
 def _describe(p):
@@ -380,12 +381,7 @@ def _solve(p: dict, nodes: int | None = None):
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     nrow = len(q["p0"])
-    if nodes is not None:                       # a fixed rule, for convergence studies
-        out = _level(q, int(nodes))(0, np.arange(nrow))
-        out["error_estimate"] = np.full(nrow, np.nan)
-        out["level"] = np.zeros(nrow, dtype=int)
-    else:
-        out = converge(_level(q, NODES), nrow, _describe(p))
+    out = solve(lambda n: _level(q, n), nrow, _describe(p), nodes)
     vac = q["vacuum"]
     # in vacuum the jet never stops: the powered phase is cut at the apex when that comes
     # within it, else where what the jet has left to give is negligible (see _prepare)

@@ -497,3 +497,16 @@ def converge(solve, rows: int, describe=None, tol: float | None = None,
     out["error_estimate"] = est
     out["level"] = level
     return out
+
+
+def solve(level_for, rows: int, describe=None, nodes: int | None = None) -> dict:
+    """The models' entry point: :func:`converge` on ``level_for(NODES)`` (a function
+    ``level_for(n)`` returning ``solve(level, idx)`` for n-node panels), or, with ``nodes``,
+    one fixed rule of that many nodes per panel at level 0, for convergence studies
+    (``error_estimate`` NaN, ``level`` 0)."""
+    if nodes is None:
+        return converge(level_for(NODES), rows, describe)
+    out = level_for(int(nodes))(0, np.arange(rows))
+    out["error_estimate"] = np.full(rows, np.nan)
+    out["level"] = np.zeros(rows, dtype=int)
+    return out

@@ -256,8 +256,10 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
     first = 1e-8 * rho0 / max(abs(rho_dot0), 1e-300)
     t_max = 1e7                            # the terminal events end it long before
     while True:
-        named = {"end": switch if choked else done, "top": top}
-        if not flying:
+        named = {"end": switch if choked else done}
+        if flying:
+            named["top"] = top
+        else:                              # on the pad V stays 0: no apex to find there
             named["lift"] = lift_for(choked)
         if PA == 0:
             named["spent"] = spent
@@ -266,11 +268,10 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
                         first_step=first)
         nfev += sol.nfev
         sols.append(sol)
-        # V = 0 at the start of a stretch (lift-off, t = 0) is no apex
-        late = [i for i, te in enumerate(sol.t_events[list(named).index("top")]) if te > t]
         hits = dict(zip(named, zip(sol.t_events, sol.y_events)))
-        hits["top"] = (hits["top"][0][late], hits["top"][1][late])
-        if flying:
+        if flying:                         # V = 0 at the start of a stretch is no apex
+            late = hits["top"][0] > t
+            hits["top"] = (hits["top"][0][late], hits["top"][1][late])
             tops += list(zip(*hits["top"]))
         fired = [k for k, (te, _) in hits.items() if te.size and named[k].terminal]
         if not fired:

@@ -52,7 +52,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, converge, first_crossing, gauss_grid
+from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, solve
 from .parameters import Model, check, check_less
 
 
@@ -241,10 +241,11 @@ def _phases(q, idx):
 
 
 def _level(q, nodes):
-    """solve(level, idx) for :func:`rocketbook.integrate.converge`."""
+    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge`: the results of the
+    rockets ``idx`` with every panel halved ``level`` times."""
     grid = gauss_grid(nodes)
 
-    def solve(level, idx):
+    def at_level(level, idx):
         pw = Powered(_phases(q, idx), grid, level)
         g = q["g"][idx]
         apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
@@ -252,7 +253,7 @@ def _level(q, nodes):
                     apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad,
                     V_scale=np.maximum(pw.V_scale, g * pw.t_b),
                     X_scale=np.maximum(pw.X_scale, g * pw.t_b**2 / 2))
-    return solve
+    return at_level
 
 
 def _describe(p):
@@ -266,12 +267,7 @@ def _solve(p: dict, nodes: int | None = None) -> dict:
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     rows = len(q["x0"])
-    if nodes is not None:                       # a fixed rule, for convergence studies
-        out = _level(q, int(nodes))(0, np.arange(rows))
-        out["error_estimate"] = np.full(rows, np.nan)
-        out["level"] = np.zeros(rows, dtype=int)
-    else:
-        out = converge(_level(q, NODES), rows, _describe(p))
+    out = solve(lambda n: _level(q, n), rows, _describe(p), nodes)
     out.update(lifts=q["lifts"], x_end=q["x_end"], x_e=q["x_e"])
     return out, q
 

@@ -135,9 +135,9 @@ def test_gas_against_solve_ivp(rocket):
     compare(f, ref, keys)
 
 
-@settings(**COMMON)
-@given(st.lists(water_rockets(), min_size=2, max_size=6))
-def test_water_sweep_agrees_with_fly_and_stays_silent(rockets):
+def check_sweep(rockets):
+    """A batch of different rockets in one sweep: every element as fly() gives it, and no
+    warning on the way."""
     base = rockets[0]
     params = {k: np.array([getattr(r, k) for r in rockets]) for k in base.params()}
     with warnings.catch_warnings():
@@ -146,38 +146,38 @@ def test_water_sweep_agrees_with_fly_and_stays_silent(rockets):
     for r, h in zip(rockets, swept):
         assert np.isfinite(h)
         assert h == pytest.approx(fly_strictly(r).apex.height, rel=1e-10, abs=1e-12)
+
+
+@settings(**COMMON)
+@given(st.lists(water_rockets(), min_size=2, max_size=6))
+def test_water_sweep_agrees_with_fly_and_stays_silent(rockets):
+    check_sweep(rockets)
 
 
 @settings(**COMMON)
 @given(st.lists(gas_rockets(), min_size=2, max_size=6))
 def test_gas_sweep_agrees_with_fly_and_stays_silent(rockets):
-    base = rockets[0]
-    params = {k: np.array([getattr(r, k) for r in rockets]) for k in base.params()}
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        swept = rb.sweep(base, **params)
-    for r, h in zip(rockets, swept):
-        assert np.isfinite(h)
-        assert h == pytest.approx(fly_strictly(r).apex.height, rel=1e-10, abs=1e-12)
+    check_sweep(rockets)
 
 
 BAD_VALUES = st.sampled_from([float("nan"), float("inf"), -float("inf"), -1.0, 0.0])
 
 
-@settings(**COMMON)
-@given(st.sampled_from(sorted(rb.WaterRocket().params())), BAD_VALUES)
-def test_water_refuses_bad_input_naming_the_parameter(name, value):
+def check_refusal(model, name, value):
     if name == "p_atm" and value == 0.0:
         value = 2e6                                   # vacuum is valid; above p0 is not
     with pytest.raises(ValueError, match=rf"\b{name}\b"):
-        rb.WaterRocket(**{name: value})
+        model(**{name: value})
+
+
+@settings(**COMMON)
+@given(st.sampled_from(sorted(rb.WaterRocket().params())), BAD_VALUES)
+def test_water_refuses_bad_input_naming_the_parameter(name, value):
+    check_refusal(rb.WaterRocket, name, value)
 
 
 @settings(**COMMON)
 @given(st.sampled_from(sorted(k for k, v in rb.GasRocket().params().items()
                               if not isinstance(v, bool))), BAD_VALUES)
 def test_gas_refuses_bad_input_naming_the_parameter(name, value):
-    if name == "p_atm" and value == 0.0:
-        value = 2e6
-    with pytest.raises(ValueError, match=rf"\b{name}\b"):
-        rb.GasRocket(**{name: value})
+    check_refusal(rb.GasRocket, name, value)
