@@ -55,7 +55,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, solve
+from .integrate import (NODES, Phase, Powered, first_crossing, gauss_grid, solve,
+                        turning_points)
 from .parameters import Model, check, check_less
 
 MAX_LOG_SPAN = 3.0
@@ -357,8 +358,18 @@ def _level(q, nodes):
     rockets ``idx`` with every panel halved ``level`` times."""
     grid = gauss_grid(nodes)
 
+    cuts = {}                 # the turning points do not change with the level: find once
+    everyone = np.arange(len(q["g"]))
+
     def at_level(level, idx):
-        pw = Powered(_phases(q, idx), grid, level)
+        phases = _phases(q, idx)
+        for k, ph in enumerate(phases):
+            if not ph.pad:
+                if k not in cuts:
+                    cuts[k] = turning_points(_phases(q, everyone)[k],
+                                             subset=lambda ii, k=k: _phases(q, ii)[k])
+                ph.cuts = cuts[k][idx]
+        pw = Powered(phases, grid, level)
         g = q["g"][idx]
         apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
         choke_t = pw.duration(0) + pw.duration(2)

@@ -23,10 +23,11 @@ integrands are sampled at n Gauss-Legendre nodes; a fixed n×n matrix gives the 
 integral at every node (exact for polynomials of degree < n), and the panels are chained.  A
 whole batch of rockets is a handful of array operations.
 
-The error estimate (:func:`converge`): every quantity is computed twice, on the panels and on
-the panels halved; the difference estimates the error of the coarser result, and so bounds
-that of the finer one, which is returned.  Rockets whose estimate exceeds :data:`TOLERANCE`
-are recomputed with the panels halved again, up to :data:`MAX_LEVEL` times; if that is not
+The error estimate (:func:`converge`): every quantity is computed twice, with :data:`NODES`
+and with :data:`COARSE_NODES` nodes on the same panels; the difference estimates the error
+of the coarser result, and so bounds that of the finer one, which is returned.  Rockets whose
+estimate exceeds :data:`TOLERANCE` are recomputed with every panel halved, and compared with
+their previous result, again and again up to :data:`MAX_LEVEL` halvings; if that is not
 enough, :class:`ConvergenceError` names the rocket.  No result leaves without an estimate.
 
 ``first_crossing`` locates where a sampled function first changes sign, by bisection.
@@ -40,8 +41,13 @@ from typing import Callable
 import numpy as np
 from numpy.polynomial import legendre as _leg
 
-NODES = 24
+NODES = 16
 """Gauss-Legendre nodes per panel."""
+
+COARSE_NODES = 12
+"""Nodes per panel of the result the first error estimate compares with (:func:`converge`):
+the same panels, fewer nodes, so that the estimate costs three quarters of a result, not
+two results."""
 
 TOLERANCE = 1e-11
 """Largest accepted error estimate, relative to each quantity's scale (see :func:`converge`).
@@ -165,19 +171,28 @@ def first_crossing(fun, a, b, samples: int = 64, iterations: int = 60):
 
 # --- panels ----------------------------------------------------------------------------------
 
+GRADING = 2.0
+"""How much longer than its distance to the nearest singular point the last panel towards it
+may be (Bernstein-ellipse parameter 2 + √3 ≈ 3.7 for a real singular point at 2.0); the error
+estimate catches what that leaves, panel halving mends it."""
+
+
 def graded_edges(left, right, pieces: int = 1, most: int = 48) -> np.ndarray:
     """Panel edges in σ ∈ [-1, 1], one row per rocket, graded towards singular ends.
 
     ``left``/``right`` (rows,) are the distances of the nearest singular point of the
     integrands beyond the σ = -1 / σ = +1 end, in units of the phase's span in its base
     variable (``inf``: none).  Towards an end at relative distance d the panels halve in
-    length until the last is no longer than d, so every panel sees its nearest singular point
-    at least its own length away.  ``pieces`` first cuts the phase into that many equal
+    length until the last is no longer than :data:`GRADING` times d, so every panel sees its
+    nearest singular point at least 1/GRADING of its own length away.  ``pieces`` first cuts the phase into that many equal
     panels.  Every row gets the same number of edges (repeated edges make empty panels, which
     contribute nothing), so a batch stays one array.
     """
     left = np.asarray(left, dtype=float)
     right = np.asarray(right, dtype=float)
+    with np.errstate(over="ignore"):                # "no singular point" may be huge
+        left = np.asarray(left, dtype=float) * GRADING
+        right = np.asarray(right, dtype=float) * GRADING
     with np.errstate(divide="ignore", invalid="ignore"):
         n_l = np.where(left < 1, np.ceil(np.log2(1 / np.maximum(left, 2.0**-most))), 0)
         n_r = np.where(right < 1, np.ceil(np.log2(1 / np.maximum(right, 2.0**-most))), 0)
@@ -213,7 +228,9 @@ class Phase:
     differences such as x_e - x exactly from the map; the acceleration is ignored while
     ``pad``: the rocket rests on its pad); ``left``/``right`` are the relative distances of singular points
     beyond its ends (see :func:`graded_edges`); ``pieces`` a number of equal first cuts;
-    ``tag`` whatever the model wants back in the dense output (e.g. "choked").
+    ``tag`` whatever the model wants back in the dense output (e.g. "choked"); ``cuts`` the
+    σ of its :func:`turning_points` when the model already knows them (they do not depend on
+    the level of refinement), else they are found.
     """
 
     base: Callable
@@ -223,16 +240,20 @@ class Phase:
     right: np.ndarray
     pieces: int = 1
     tag: object = None
+    cuts: np.ndarray | None = None
 
 
-def turning_points(phase: Phase, samples: int = 129, most: int = 4,
-                   iterations: int = 55) -> np.ndarray:
+def turning_points(phase: Phase, samples: int = 65, most: int = 3,
+                   iterations: int = 40, subset=None) -> np.ndarray:
     """σ (rows, most) where the acceleration of a flight phase changes sign, padded with 1.
 
     The velocity has its extrema there; used as panel edges, they give a short rise (a rocket
     that barely lifts off and falls back) panels of its own instead of a sliver of one that
-    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by
-    bisection; the first ``most`` are kept.
+    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by the
+    Illinois variant of regula falsi (superlinear, and safe: the bracket always holds the
+    sign change), all of a batch at once; the first ``most`` are kept.  ``subset(rows)``, if
+    given, builds the same phase for some rows only, so that the iterations evaluate just
+    the rockets that have a sign change.
     """
     s = np.linspace(-1.0, 1.0, samples)
     rows = len(phase.left)
@@ -240,29 +261,57 @@ def turning_points(phase: Phase, samples: int = 129, most: int = 4,
     def accel(sig):
         with np.errstate(divide="ignore", invalid="ignore"):
             q, _ = phase.base(sig)
-            return phase.state(q, sig)[1]
+            return np.nan_to_num(phase.state(q, sig)[1])
 
     a = accel(np.broadcast_to(s, (rows, samples)).copy())
-    sign = np.sign(np.nan_to_num(a))
-    change = (sign[:, :-1] * sign[:, 1:] < 0)
+    change = np.sign(a[:, :-1]) * np.sign(a[:, 1:]) < 0
     out = np.ones((rows, most))
     if not change.any():
         return out
-    rank = np.cumsum(change, axis=1) * change          # 1, 2, ... for each sign change
-    for k in range(1, most + 1):
-        has = (rank == k).any(axis=1)
-        if not has.any():
+    # the first `most` sign changes of each row: their brackets, as (r, most) arrays
+    order = np.argsort(~change, axis=1, kind="stable")[:, :most]
+    has = np.take_along_axis(change, order, 1)
+    lo, hi = s[order], s[order + 1]
+    f_lo = np.take_along_axis(a, order, 1)
+    f_hi = np.take_along_axis(a, order + 1, 1)
+    sub = has.any(axis=1)                              # only rows with a sign change
+    lo, hi, f_lo, f_hi, has = lo[sub], hi[sub], f_lo[sub], f_hi[sub], has[sub]
+    side = np.zeros(lo.shape)
+    rows_sub = np.nonzero(sub)[0]
+    if subset is not None:
+        part = subset(rows_sub)
+        base_rows, rows_sub, rows = (part.base, part.state), np.arange(len(rows_sub)), \
+            len(rows_sub)
+    else:
+        base_rows = phase.base, phase.state
+    for _ in range(iterations):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            m = np.where(has, (lo * f_hi - hi * f_lo) / (f_hi - f_lo), lo)
+        m = np.where(np.isfinite(m) & (m > lo) & (m < hi), m, 0.5 * (lo + hi))
+        f_m = _rows_accel(base_rows, rows_sub, rows, m)
+        left = np.sign(f_m) == np.sign(f_lo)             # the change is in [m, hi]
+        # Illinois: halve the stale end's value when the same end moves twice
+        f_hi = np.where(left & (side == 1), f_hi / 2, f_hi)
+        f_lo = np.where(~left & (side == -1), f_lo / 2, f_lo)
+        lo, f_lo = np.where(left, m, lo), np.where(left, f_m, f_lo)
+        hi, f_hi = np.where(left, hi, m), np.where(left, f_hi, f_m)
+        side = np.where(left, 1, -1)
+        # an edge needs no exactness, only to be close on the scale of the rise it cuts off,
+        # i.e. of its distance to the nearer end of the phase
+        if np.all(~has | (hi - lo <= np.maximum(1e-3 * np.minimum(1 + lo, 1 - hi), 1e-15))):
             break
-        j = np.argmax(rank == k, axis=1)
-        lo, hi = s[j], s[j + 1]
-        a_lo = np.take_along_axis(a, j[:, None], 1)[:, 0]
-        for _ in range(iterations):
-            mid = 0.5 * (lo + hi)
-            a_mid = accel(mid[:, None])[:, 0]
-            same = np.sign(a_mid) == np.sign(a_lo)
-            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
-        out[:, k - 1] = np.where(has, 0.5 * (lo + hi), 1.0)
+    out[sub] = np.where(has, 0.5 * (lo + hi), 1.0)
     return out
+
+
+def _rows_accel(base_state, rows_sub, rows, sig):
+    """The acceleration of the rows ``rows_sub`` of a batch of ``rows`` at σ (len, k)."""
+    base, state = base_state
+    full = np.ones((rows, sig.shape[1]))
+    full[rows_sub] = sig
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q, _ = base(full)
+        return np.nan_to_num(state(q, full)[1])[rows_sub]
 
 
 class Powered:
@@ -281,7 +330,13 @@ class Powered:
         for k, ph in enumerate(phases):
             edges = graded_edges(ph.left, ph.right, ph.pieces)
             if not ph.pad:                   # the extrema of V are panel edges too
-                edges = np.sort(np.concatenate([edges, turning_points(ph)], axis=1), axis=1)
+                cuts = turning_points(ph) if ph.cuts is None else ph.cuts
+                edges = np.sort(np.concatenate([edges, cuts], axis=1), axis=1)
+            # a panel empty for every rocket of the batch (a repeated edge) costs without
+            # contributing: drop it (the edges stay consecutive, since it was empty)
+            keep = np.any(np.diff(edges, axis=1) > 0, axis=0)
+            keep[0] |= not keep.any()
+            edges = np.concatenate([edges[:, :1], edges[:, 1:][:, keep]], axis=1)
             edges = refine(edges, level)
             lo, hi = edges[:, :-1], edges[:, 1:]
             s = lo[..., None] + (hi - lo)[..., None] * (grid.nodes + 1) / 2   # (rows, P, n)
@@ -454,27 +509,30 @@ def estimate(coarse: dict, fine: dict) -> np.ndarray:
 
 
 def converge(solve, rows: int, describe=None, tol: float | None = None,
-             max_level: int | None = None) -> dict:
+             max_level: int | None = None, coarse=None) -> dict:
     """Results of ``solve`` with an error estimate that meets ``tol`` for every row.
 
     ``solve(level, idx)`` returns a dict of (len(idx),) arrays, the :data:`QUANTITIES` and
     ``V_scale``/``X_scale`` among them, computed with every panel halved ``level`` times.
-    Level 0 and 1 are compared for all rows; rows whose estimate exceeds ``tol`` are
-    recomputed one level finer and compared with their previous result, and so on.  The
-    returned dict holds the finest result of each row, plus ``error_estimate`` and ``level``.
-    ``tol`` and ``max_level`` default to :data:`TOLERANCE` and :data:`MAX_LEVEL` (read at
-    call time).  ``describe(i)`` names row i in the :class:`ConvergenceError` raised when ``max_level`` is
-    not enough.
+    The first estimate compares ``solve(0)`` with ``coarse(0)`` (the same panels with fewer
+    nodes) if ``coarse`` is given, else ``solve(1)`` with ``solve(0)``; rows whose estimate
+    exceeds ``tol`` are recomputed one level finer and compared with their previous result,
+    and so on.  Either way the difference overestimates the error of the finer result, which
+    is returned, with ``error_estimate`` and ``level``.  ``tol`` and ``max_level`` default to
+    :data:`TOLERANCE` and :data:`MAX_LEVEL` (read at call time).  ``describe(i)`` names row i
+    in the :class:`ConvergenceError` raised when ``max_level`` is not enough.
     """
     tol = TOLERANCE if tol is None else tol
     max_level = MAX_LEVEL if max_level is None else max_level
     idx = np.arange(rows)
-    coarse, out = solve(0, idx), solve(1, idx)
-    est = estimate(coarse, out)
+    if coarse is None:
+        first, out, lev = solve(0, idx), solve(1, idx), 1
+    else:
+        first, out, lev = coarse(0, idx), solve(0, idx), 0
+    est = estimate(first, out)
     out = {key: np.array(value, copy=True) for key, value in out.items()}
-    level = np.ones(rows, dtype=int)
+    level = np.full(rows, lev, dtype=int)
     bad = ~(est <= tol)
-    lev = 1
     while bad.any():
         if lev >= max_level:
             i = int(np.argmax(bad))
@@ -505,7 +563,7 @@ def solve(level_for, rows: int, describe=None, nodes: int | None = None) -> dict
     one fixed rule of that many nodes per panel at level 0, for convergence studies
     (``error_estimate`` NaN, ``level`` 0)."""
     if nodes is None:
-        return converge(level_for(NODES), rows, describe)
+        return converge(level_for(NODES), rows, describe, coarse=level_for(COARSE_NODES))
     out = level_for(int(nodes))(0, np.arange(rows))
     out["error_estimate"] = np.full(rows, np.nan)
     out["level"] = np.zeros(rows, dtype=int)

@@ -52,7 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, solve
+from .integrate import (NODES, Phase, Powered, first_crossing, gauss_grid, solve,
+                        turning_points)
 from .parameters import Model, check, check_less
 
 
@@ -189,9 +190,18 @@ def _phase(q, idx, a, b, pad):
     wa = np.sqrt(np.where(use_w, x_e - a2, 0.0))
     wb = np.sqrt(np.where(use_w, np.maximum(x_e - b2, 0.0), 0.0))
 
+    every_w, no_w = bool(use_w.all()), not use_w.any()   # a batch is usually all one kind
+
     def base(s):
-        w = wa + (wb - wa) * (s + 1) / 2
-        x = np.where(use_w, x_e - w**2, a2 + (b2 - a2) * (s + 1) / 2)
+        u = (s + 1) / 2
+        if not no_w:
+            w = wa + (wb - wa) * u
+            if every_w:
+                return x_e - w**2, w * (wa - wb)
+        x_lin = a2 + (b2 - a2) * u
+        if no_w:
+            return x_lin, np.broadcast_to((b2 - a2) / 2, x_lin.shape)
+        x = np.where(use_w, x_e - w**2, x_lin)
         jac = np.where(use_w, w * (wa - wb), (b2 - a2) / 2)
         return x, np.broadcast_to(jac, x.shape)
 
@@ -201,16 +211,23 @@ def _phase(q, idx, a, b, pad):
     finite = np.isfinite(q["x_e"][idx])[:, None]
     x_e_all = np.where(finite, q["x_e"][idx][:, None], 0.0)
 
+    all_finite, none_finite = bool(finite.all()), not finite.any()
+
     def state(xs, s):
-        # d = x_e - x exactly: w² in the w map (x itself is rounded near x_e)
-        w = wa + (wb - wa) * (s + 1) / 2
-        d = np.where(use_w, w**2, np.maximum(x_e_all - xs, 0.0))
-        speed = np.where(
-            finite,
-            wj.surface_speed_near_stop(r["p_atm"], r["nozzle_area"], r["bottle_area"],
-                                       r["gamma"], r["rho"], xs, d),
-            wj.surface_speed(r["p0"], r["p_atm"], r["nozzle_area"], r["bottle_area"],
-                             r["gamma"], r["rho"], xs, r["x0"]))
+        speed = None
+        if not none_finite:
+            # d = x_e - x exactly: w² in the w map (x itself is rounded near x_e)
+            if every_w:
+                d = (wa + (wb - wa) * (s + 1) / 2)**2
+            else:
+                w = wa + (wb - wa) * (s + 1) / 2
+                d = np.where(use_w, w**2, np.maximum(x_e_all - xs, 0.0))
+            speed = wj.surface_speed_near_stop(r["p_atm"], r["nozzle_area"], r["bottle_area"],
+                                               r["gamma"], r["rho"], xs, d)
+        if not all_finite:                   # into vacuum the jet never stops
+            plain = wj.surface_speed(r["p0"], r["p_atm"], r["nozzle_area"], r["bottle_area"],
+                                     r["gamma"], r["rho"], xs, r["x0"])
+            speed = plain if speed is None else np.where(finite, speed, plain)
         return speed, (None if pad else _accel(q, idx, xs))
 
     # relative distances of the singular points beyond each end, in the base variable
@@ -245,8 +262,18 @@ def _level(q, nodes):
     rockets ``idx`` with every panel halved ``level`` times."""
     grid = gauss_grid(nodes)
 
+    cuts = {}                 # the turning points do not change with the level: find once
+    everyone = np.arange(len(q["g"]))
+
     def at_level(level, idx):
-        pw = Powered(_phases(q, idx), grid, level)
+        phases = _phases(q, idx)
+        for k, ph in enumerate(phases):
+            if not ph.pad:
+                if k not in cuts:
+                    cuts[k] = turning_points(_phases(q, everyone)[k],
+                                             subset=lambda ii, k=k: _phases(q, ii)[k])
+                ph.cuts = cuts[k][idx]
+        pw = Powered(phases, grid, level)
         g = q["g"][idx]
         apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
         return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
