@@ -51,8 +51,9 @@ two results."""
 
 TOLERANCE = 1e-11
 """Largest accepted error estimate, relative to each quantity's scale (see :func:`converge`).
-The estimate is the difference between a result and one on panels twice as large, so it
-bounds the error of the returned (finer) result with a wide margin; the models promise 1e-9."""
+The estimate is the difference between a result and a coarser one (fewer nodes, or panels
+twice as large), so it bounds the error of the returned (finer) result with a wide margin;
+the models promise :data:`CONTRACT`."""
 
 MAX_LEVEL = 10
 """Most halvings of every panel before :class:`ConvergenceError` is raised."""

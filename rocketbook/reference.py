@@ -19,17 +19,19 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     State (x, V, X, E): E is the energy the air has given away, integrated from the jet's
     rates K + W (chapter 1's energy balance) as a fourth unknown, so that the first law can
     be checked on a solution that shares no numerics with the model (``energy_out`` against
-    ``internal_energy_drop``, the fall of U = PV/(γ-1) computed from the end state).
+    ``internal_energy_drop``, the fall of U = PV/(γ-1) computed from the end state).  When
+    the jet stops before the water is gone (at x = x_e < L) the first unknown is the travel
+    left, d = x_e - x, instead of x, with chapter 1's speed in terms of d: the surface creeps
+    up to x_e, and d keeps every digit there where x would not.
 
     The rocket rests on the pad while its acceleration is <= 0 and it has not lifted off yet;
     once off, it has no ground (as the model: a rocket that falls back while the jet still
-    runs goes on below the pad).  The burn ends at x = L, or where the air is back at p_atm (x = x_e).  The latter is
+    runs goes on below the pad).  The burn ends at x = L, or at x = x_e.  The latter is
     approached with dx/dt -> 0 like √(x_e - x) (a zero that is touched, not crossed), so the
-    terminal event is placed at x = x_e - ``end_margin``·(x_e - x0) and the last stretch is
-    added from
-    that local behaviour: Δt = 2(x_e - x)/(dx/dt), with V and X advanced by a thrust that
-    falls like (t_b - t)² there.  Lift-off is an event: the integration on the pad stops where
-    the net force turns upward and restarts in flight from there.
+    terminal event is placed at d = ``end_margin``·(x_e - x0) and the last stretch is added
+    from that local behaviour: Δt = 2d/(dx/dt), with V and X advanced by a thrust that falls
+    like (t_b - t)² there.  Lift-off is an event: the integration on the pad stops where the
+    net force turns upward and restarts in flight from there.
     """
     from .generated import water_flight as wf, water_jet as wj
 
@@ -38,7 +40,6 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     x_e = np.inf if r.p_atm == 0 else float(wj.jet_stop_position(r.p0, r.p_atm, r.gamma, x0))
     x_end = min(x_e, r.length)
     stops = x_e <= r.length
-    target = x_e - end_margin * (x_e - x0) if stops else x_end
 
     def pressure(x):
         return max(float(wj.air_pressure(r.p0, x0, x, r.gamma)), r.p_atm)
@@ -47,7 +48,10 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
         return float(wf.acceleration(r.length, r.dry_mass, pressure(x), r.p_atm,
                                      r.nozzle_area, r.bottle_area, r.g, r.rho, x))
 
-    def speed(x):
+    def speed(x, d=None):
+        if d is not None:                     # near the stop: in terms of d = x_e - x
+            return float(wj.surface_speed_near_stop(r.p_atm, r.nozzle_area, r.bottle_area,
+                                                    r.gamma, r.rho, x, max(d, 0.0)))
         if not pressure(x) > r.p_atm:
             return 0.0
         return float(wj.surface_speed(r.p0, r.p_atm, r.nozzle_area, r.bottle_area, r.gamma,
@@ -64,34 +68,41 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     x_pole = r.length + r.dry_mass / (r.rho * r.bottle_area)
     x_reach = min(x_e, r.length + 0.5 * (x_pole - r.length))
 
+    def position(y):                          # (x, d) of a state; d is None unless it stops
+        if stops:
+            return x_e - y[0], y[0]
+        return min(y[0], x_reach), None
+
     def rhs_for(flying):
         def rhs(t, y):
-            x, V, X, _ = y
-            xc = min(x, x_reach)
-            return [speed(xc), accel(xc) if flying else 0.0, V, power(xc)]
+            x, d = position(y)
+            rate = speed(x, d)
+            return [-rate if stops else rate, accel(x) if flying else 0.0, y[1], power(x)]
         return rhs
+
+    target = end_margin * (x_e - x0) if stops else x_end
 
     def done(t, y):
         return y[0] - target
-    done.terminal, done.direction = True, 1
+    done.terminal, done.direction = True, (-1 if stops else 1)
 
     def top(t, y):                            # V = 0 from above: a highest point in the burn
         return y[1]
     top.terminal, top.direction = False, -1
 
     def lift(t, y):                           # the net force turns upward: lift-off
-        return accel(min(y[0], x_reach))
+        return accel(position(y)[0])
     lift.terminal, lift.direction = True, 1
 
     # on the pad, then (once the force turns upward) in flight: two integrations, joined at
     # the located lift-off, so that no step's trial stage can lift the rocket early
-    t, y = 0.0, np.array([x0, 0.0, 0.0, 0.0])
+    t, y = 0.0, np.array([x_e - x0 if stops else x0, 0.0, 0.0, 0.0])
     flying = accel(x0) > 0
     nfev, tops, sols = 0, [], []
     t_max = 1e7                               # the terminal events end it long before
     # a short first step, so that a rise shorter than solve_ivp's own first guess is seen
     # (the apex event needs V > 0 at some step before it turns negative)
-    first = 1e-8 * (x_end - x0) / max(speed(x0), 1e-300)
+    first = 1e-8 * (x_end - x0) / max(speed(*position(y)), 1e-300)
     while True:
         events = (done, top) if flying else (done, lift)
         sol = solve_ivp(rhs_for(flying), (t, t_max), y, method=method, rtol=rtol,
@@ -106,11 +117,12 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
             raise RuntimeError(f"solve_ivp: the burn did not end ({sol.message})")
         t, y, flying = float(sol.t_events[1][0]), sol.y_events[1][0], True
     tb = float(sol.t_events[0][0])
-    xb, Vb, Xb, Eb = sol.y_events[0][0]
+    yb = sol.y_events[0][0]
+    (xb, db), (Vb, Xb, Eb) = position(yb), yb[1:]
     if stops:
-        # the last stretch to x_e: there x_e - x ∝ τ² (τ = t_b - t), so the thrust, ∝ P - P_A,
-        # falls like τ² and the jet speed, hence K + W, like τ
-        dt = 2 * (x_e - xb) / speed(xb)
+        # the last stretch to x_e: there d = x_e - x ∝ τ² (τ = t_b - t), so the thrust, ∝
+        # P - P_A, falls like τ² and the jet speed, hence K + W, like τ
+        dt = 2 * db / speed(xb, db)
         if flying:
             push = accel(xb) + r.g            # thrust / mass at the event
             Vb, Xb = (Vb + (push / 3 - r.g) * dt,

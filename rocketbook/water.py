@@ -29,8 +29,9 @@ equations, each against its scale (a velocity against the larger of the speed re
 g·t_b, a height against the larger of the height reached and g·t_b²/2), for initial pressures
 up to 20 bar, any outside pressure down to vacuum, fill 0.01-0.99, mass ratios (start over
 dry) up to 10⁴, nozzles up to half the bottle and γ from 1.05 to 1.67.  Every call estimates
-its error (the result against one on panels twice as large) and refines until the estimate is
-below ``integrate.TOLERANCE``, or raises ``integrate.ConvergenceError`` naming the rocket;
+its error (the result against one with fewer nodes, then against the panels halved) and
+refines until the estimate is below ``integrate.TOLERANCE``, or raises
+``integrate.ConvergenceError`` naming the rocket;
 ``Flight.error_estimate`` reports it.  tests/test_properties.py checks the contract against
 the independent time-stepping solution (``rocketbook.reference``) over random rockets of the
 whole domain; chapter 6 shows the hardest cases.  A batch of rockets (``rocketbook.sweep``) is
