@@ -55,8 +55,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import (NODES, Phase, Powered, first_crossing, gauss_grid, solve,
-                        turning_points)
+from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, levels, solve
 from .parameters import Model, check, check_less
 
 MAX_LOG_SPAN = 3.0
@@ -354,30 +353,10 @@ def _prepare(p):
 
 
 def _level(q, nodes):
-    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge`: the results of the
-    rockets ``idx`` with every panel halved ``level`` times."""
-    grid = gauss_grid(nodes)
-
-    cuts = {}                 # the turning points do not change with the level: find once
-    everyone = np.arange(len(q["g"]))
-
-    def at_level(level, idx):
-        phases = _phases(q, idx)
-        for k, ph in enumerate(phases):
-            if not ph.pad:
-                if k not in cuts:
-                    cuts[k] = turning_points(_phases(q, everyone)[k],
-                                             subset=lambda ii, k=k: _phases(q, ii)[k])
-                ph.cuts = cuts[k][idx]
-        pw = Powered(phases, grid, level)
-        g = q["g"][idx]
-        apex_t, apex_h, _, _ = pw.apex(g, q["lifts"][idx])
-        choke_t = pw.duration(0) + pw.duration(2)
-        return dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
-                    apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad, choke_t=choke_t,
-                    V_scale=np.maximum(pw.V_scale, g * pw.t_b),
-                    X_scale=np.maximum(pw.X_scale, g * pw.t_b**2 / 2))
-    return at_level
+    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge` (see
+    :func:`rocketbook.integrate.levels`), with the time spent choked."""
+    return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes,
+                  extra=lambda pw: dict(choke_t=pw.duration(0) + pw.duration(2)))
 
 
 def _describe(p):

@@ -558,6 +558,37 @@ def converge(solve, rows: int, describe=None, tol: float | None = None,
     return out
 
 
+def levels(phases_for, g, lifts, nodes: int, extra=None):
+    """``at_level(level, idx)`` for :func:`converge`: the results of the rockets ``idx``
+    with every panel halved ``level`` times, from a model's ``phases_for(idx)`` (its powered
+    phase as :class:`Phase` objects), its gravity ``g`` and lift-off flags ``lifts`` (arrays
+    over the batch).  ``extra(powered)`` adds model-specific results.  The turning points of
+    each flight phase are found once, for the whole batch, and reused at every level."""
+    grid = gauss_grid(nodes)
+    cuts = {}
+    everyone = np.arange(len(g))
+
+    def at_level(level, idx):
+        phases = phases_for(idx)
+        for k, ph in enumerate(phases):
+            if not ph.pad:
+                if k not in cuts:
+                    cuts[k] = turning_points(phases_for(everyone)[k],
+                                             subset=lambda ii, k=k: phases_for(ii)[k])
+                ph.cuts = cuts[k][idx]
+        pw = Powered(phases, grid, level)
+        gg = g[idx]
+        apex_t, apex_h, _, _ = pw.apex(gg, lifts[idx])
+        out = dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
+                   apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad,
+                   V_scale=np.maximum(pw.V_scale, gg * pw.t_b),
+                   X_scale=np.maximum(pw.X_scale, gg * pw.t_b**2 / 2))
+        if extra is not None:
+            out.update(extra(pw))
+        return out
+    return at_level
+
+
 def solve(level_for, rows: int, describe=None, nodes: int | None = None) -> dict:
     """The models' entry point: :func:`converge` on ``level_for(NODES)`` (a function
     ``level_for(n)`` returning ``solve(level, idx)`` for n-node panels), or, with ``nodes``,
