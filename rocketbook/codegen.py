@@ -351,8 +351,7 @@ def load(name: str) -> Expressions:
     spec = importlib.util.spec_from_file_location(f"_rocketbook_sympy_{name}", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    items = {key: _parse("".join(text) if isinstance(text, tuple) else text)
-             for key, text in mod.EXPRESSIONS.items()}
+    items = {key: _parse(text) for key, text in mod.EXPRESSIONS.items()}
     return Expressions(name, items, dict(mod.EQUATIONS), dict(mod.DESCRIPTIONS))
 
 

@@ -111,6 +111,20 @@ class Flight:
         return (np.concatenate([self.t, tc]), np.concatenate([self.height, hc]),
                 np.concatenate([self.velocity, vc]))
 
+    def scales(self) -> dict:
+        """The scale each burnout and apex value's error is measured against in the accuracy
+        contract (rocketbook.integrate.CONTRACT): times against the longer of burnout and
+        apex time; velocities against the largest speed reached, at least g·t_b; heights
+        against the largest height reached, at least g·t_b²/2 (what gravity alone gives over
+        the burn, so that a rocket that barely moves is not judged on meaningless digits)."""
+        t = max(self.burnout.t, self.apex.t, 1e-300)
+        gt = self.g * self.burnout.t
+        V = max(float(np.max(np.abs(self.velocity))), abs(self.burnout.velocity), gt, 1e-300)
+        X = max(float(np.max(np.abs(self.height))), abs(self.apex.height),
+                gt * self.burnout.t / 2, 1e-300)
+        return dict(burnout_t=t, apex_t=t, burnout_velocity=V, burnout_height=X,
+                    apex_height=X)
+
     def series(self) -> dict:
         """All available series as a dict of name -> array (for tables and plots)."""
         return {f.name: getattr(self, f.name) for f in fields(self)

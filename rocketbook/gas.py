@@ -55,7 +55,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, levels, solve
+from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
+                        levels, method_text, solve)
 from .parameters import Model, check, check_less
 
 MAX_LOG_SPAN = 3.0
@@ -416,21 +417,10 @@ def _flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Fligh
         notes.append("p_atm = 0: the jet never ends; the powered phase is cut at the apex, "
                      "or before it where the impulse the jet has left is below 1e-15 of "
                      "what it gave (burnout is reported at that cut)")
-    if not lifts:
-        notes.append("the thrust never exceeded the weight: the rocket stayed on the pad")
-    elif liftoff_t > 0:
-        notes.append(f"the rocket waited on the pad until t = {liftoff_t:.4g} s")
-    if lifts and not vacuum and sol["burnout_velocity"][0] < 0:
-        notes.append("the rocket reached its apex before the thrust ended")
-    X_scale = max(float(sol["X_scale"][0]), abs(float(sol["apex_height"][0])))
-    if lifts and d["X"].min() < -1e-9 * X_scale:
-        notes.append("the rocket sank back below the pad while the jet still ran; the model "
-                     "has no ground, so its heights below 0 are not physical")
+    notes += flight_notes(sol, d["X"], apex_in_burn=not vacuum)
+    method, estimate = method_text("the vessel density (closed-form P(ρ))", pw,
+                                   float(sol["error_estimate"][0]))
     sol = {k: v[0] for k, v in sol.items()}
-    estimate = float(sol["error_estimate"])
-    method = (f"Gauss-Legendre quadrature over the vessel density (closed-form P(ρ)) on "
-              f"{pw.dtds.shape[1]} panels of {grid.n} nodes"
-              + ("" if np.isnan(estimate) else f", estimated relative error {estimate:.1e}"))
     burnout = Event(float(sol["burnout_t"]), float(sol["burnout_height"]),
                     float(sol["burnout_velocity"]))
     apex = Event(float(sol["apex_t"]), float(sol["apex_height"]), 0.0)
@@ -441,7 +431,7 @@ def _flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Fligh
         acceleration=np.where(on_pad, 0.0, st["accel"]), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
         liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
-        rocket=r, method=method, error_estimate=None if np.isnan(estimate) else estimate,
+        rocket=r, method=method, error_estimate=estimate,
         density=d["q"], exit_density=st["rho_e"], exit_temperature=st["T_e"],
         exit_pressure=st["P_e"], choked=choked,
         kinetic_power=gj.kinetic_power(r.nozzle_area, st["rho_e"], st["v"]),

@@ -258,13 +258,8 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     """
     s = np.linspace(-1.0, 1.0, samples)
     rows = len(phase.left)
-
-    def accel(sig):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            q, _ = phase.base(sig)
-            return np.nan_to_num(phase.state(q, sig)[1])
-
-    a = accel(np.broadcast_to(s, (rows, samples)).copy())
+    a = _rows_accel((phase.base, phase.state), np.arange(rows), rows,
+                    np.broadcast_to(s, (rows, samples)))
     change = np.sign(a[:, :-1]) * np.sign(a[:, 1:]) < 0
     out = np.ones((rows, most))
     if not change.any():
@@ -308,8 +303,11 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
 def _rows_accel(base_state, rows_sub, rows, sig):
     """The acceleration of the rows ``rows_sub`` of a batch of ``rows`` at σ (len, k)."""
     base, state = base_state
-    full = np.ones((rows, sig.shape[1]))
-    full[rows_sub] = sig
+    if len(rows_sub) == rows:
+        full = np.array(sig, dtype=float)
+    else:
+        full = np.ones((rows, sig.shape[1]))
+        full[rows_sub] = sig
     with np.errstate(divide="ignore", invalid="ignore"):
         q, _ = base(full)
         return np.nan_to_num(state(q, full)[1])[rows_sub]
@@ -556,6 +554,35 @@ def converge(solve, rows: int, describe=None, tol: float | None = None,
     out["error_estimate"] = est
     out["level"] = level
     return out
+
+
+def flight_notes(sol: dict, heights, apex_in_burn: bool = True) -> list:
+    """The notes both models give a single rocket (``sol``: its results, first row): a pad it
+    never left or waited on, an apex within the burn, and heights below the pad (beyond the
+    integration's own rounding, 1e-9 of the height scale)."""
+    lifts, liftoff_t = bool(sol["lifts"][0]), float(sol["liftoff_t"][0])
+    notes = []
+    if not lifts:
+        notes.append("the thrust never exceeded the weight: the rocket stayed on the pad")
+    elif liftoff_t > 0:
+        notes.append(f"the rocket waited on the pad until t = {liftoff_t:.4g} s")
+    if lifts and apex_in_burn and sol["burnout_velocity"][0] < 0:
+        notes.append("the rocket reached its apex before the thrust ended")
+    X_scale = max(float(sol["X_scale"][0]), abs(float(sol["apex_height"][0])))
+    if lifts and np.min(heights) < -1e-9 * X_scale:
+        notes.append("the rocket sank back below the pad while the jet still ran; the model "
+                     "has no ground, so its heights below 0 are not physical")
+    return notes
+
+
+def method_text(variable: str, powered: "Powered", estimate: float):
+    """(``Flight.method``, ``Flight.error_estimate``) of a single flight: how it was
+    integrated, and the estimate (``None`` for a fixed rule, whose estimate is NaN)."""
+    text = (f"Gauss-Legendre quadrature over {variable} on {powered.dtds.shape[1]} panels of "
+            f"{powered.grid.n} nodes")
+    if np.isnan(estimate):
+        return text, None
+    return text + f", estimated relative error {estimate:.1e}", estimate
 
 
 def levels(phases_for, g, lifts, nodes: int, extra=None):

@@ -12,6 +12,13 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 
+def _last_stretch(V, X, push, g, dt):
+    """V and X after the last stretch dt of a burn whose thrust per mass, ``push`` at its
+    start, falls like the square of the time left (P - P_A ∝ (t_b - t)² there):
+    ∫ push (τ/dt)² dt = push·dt/3, and twice integrated, push·dt²/4."""
+    return V + (push / 3 - g) * dt, X + V * dt + (push / 4 - g / 2) * dt**2
+
+
 def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str = "DOP853",
                     dense: bool = False, end_margin: float = 1e-8):
     """Burnout and apex of a ``WaterRocket`` by integrating (2-2′) and (3-1′) in time.
@@ -124,9 +131,7 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
         # P - P_A, falls like τ² and the jet speed, hence K + W, like τ
         dt = 2 * db / speed(xb, db)
         if flying:
-            push = accel(xb) + r.g            # thrust / mass at the event
-            Vb, Xb = (Vb + (push / 3 - r.g) * dt,
-                      Xb + Vb * dt + (push / 4 - r.g / 2) * dt**2)
+            Vb, Xb = _last_stretch(Vb, Xb, accel(xb) + r.g, r.g, dt)
         tb, Eb, xb = tb + dt, Eb + power(xb) * dt / 2, x_e
     up = max(Vb, 0.0)
     apex_t, apex_h = tb + up / r.g, float(Xb) + up**2 / (2 * r.g)
@@ -317,8 +322,7 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
     dt = 2 * e / abs(dP)
     tb, Vb, Xb = t + dt, V, X
     if flying:
-        push = accel(rho, P, False, e) + r.g       # thrust / mass at the event
-        Vb, Xb = V + (push / 3 - r.g) * dt, X + V * dt + (push / 4 - r.g / 2) * dt**2
+        Vb, Xb = _last_stretch(V, X, accel(rho, P, False, e) + r.g, r.g, dt)
     up = max(Vb, 0.0)
     apex_t, apex_h = tb + up / r.g, Xb + up**2 / (2 * r.g)
     highest = max(tops, key=lambda e: e[1][3], default=None)

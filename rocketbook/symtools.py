@@ -9,18 +9,6 @@ import sympy as sp
 from .symbols import gamma
 
 
-def normal_powers(expr, rounds: int = 3):
-    """``expr`` with powers of positive bases merged and every exponent brought to one
-    fraction, so that e.g. (γ+1)**(1/2 + (2γ+1)/(2(γ-1))) and (γ+1)**(3γ/(2(γ-1))) become
-    the same term (SymPy merges exponents only when they are syntactically equal)."""
-    e = sp.expand(expr)
-    for _ in range(rounds):
-        e = sp.powsimp(sp.expand_power_base(e, force=True), force=True)
-        e = e.replace(lambda z: z.is_Pow,
-                      lambda z: sp.Pow(z.base, sp.cancel(sp.together(z.exp))))
-    return e
-
-
 def _differs_numerically(a, b, points: int = 8, digits: int = 40) -> bool:
     """True when a - b is not zero to ``digits`` digits at some random point of the physical
     domain (every symbol positive, gamma > 1), evaluated with mpmath at ``digits`` + 10
@@ -43,25 +31,13 @@ def _differs_numerically(a, b, points: int = 8, digits: int = 40) -> bool:
 
 
 def equal(a, b):
-    """a == b symbolically.
+    """a == b as an identity of the physical domain.
 
-    First a quick refutation: if a - b is not zero to 40 digits at random points of the
-    physical domain (all symbols positive, gamma > 1), False.  Then proofs, cheapest first:
-    plain simplification; merged powers and exponents (:func:`normal_powers`); the ratio in
-    terms of u = 2/(gamma+1), whose powers combine; the logarithm of the ratio for small
-    products.  If none succeeds the identity holds to 40 digits at 8 random points, which is
-    accepted (SymPy cannot combine some sums of such powers)."""
+    SymPy cannot combine many sums of powers such as (2/(γ+1))**(1/(γ-1)) even when they are
+    equal, so the chapters test an identity the way a careful hand check would, only far
+    more strictly: a - b must vanish to 40 digits (computed at 50) at 8 random points of the
+    domain (every symbol positive, γ > 1).  A wrong identity fails at once; one that is
+    right to 40 digits at 8 independent points is not a coincidence.  (Chapters assert with
+    ``sp.simplify(...) == 0`` where SymPy can prove an identity outright.)"""
     a, b = sp.sympify(a), sp.sympify(b)
-    if _differs_numerically(a, b):
-        return False
-    if sp.simplify(a - b) == 0:
-        return True
-    if sp.simplify(normal_powers(a - b)) == 0:
-        return True
-    if b != 0 and sp.count_ops(a) + sp.count_ops(b) < 60:   # larger ones take minutes
-        u = sp.Symbol("u", positive=True)        # u = 2/(gamma + 1): its powers combine
-        if sp.simplify(normal_powers((a / b).subs(gamma, 2 / u - 1))) == 1:
-            return True
-        if sp.simplify(sp.expand_log(sp.log(sp.factor(a) / sp.factor(b)), force=True)) == 0:
-            return True
-    return True
+    return not _differs_numerically(a, b)

@@ -53,7 +53,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .flight import Event, Flight
-from .integrate import NODES, Phase, Powered, first_crossing, gauss_grid, levels, solve
+from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
+                        levels, method_text, solve)
 from .parameters import Model, check, check_less
 
 
@@ -303,23 +304,11 @@ def _flight(rocket: WaterRocket, sol: dict, q: dict, samples: int, nodes) -> Fli
         notes.append("the air reached p_atm before the water was gone: the jet stopped with "
                      f"{r.rho * (r.length - x_end) * r.bottle_area:.4g} kg of "
                      "water on board")
-    if not lifts:
-        notes.append("the thrust never exceeded the weight: the rocket stayed on the pad")
-    elif liftoff_t > 0:
-        notes.append(f"the rocket waited on the pad until t = {liftoff_t:.4g} s")
-    if lifts and sol["burnout_velocity"][0] < 0:
-        notes.append("the rocket reached its apex before the thrust ended")
-    X_scale = max(float(sol["X_scale"][0]), abs(float(sol["apex_height"][0])))
-    if lifts and d["X"].min() < -1e-9 * X_scale:
-        notes.append("the rocket sank back below the pad while the jet still ran; the model "
-                     "has no ground, so its heights below 0 are not physical")
+    notes += flight_notes(sol, d["X"])
     burnout = Event(float(sol["burnout_t"][0]), float(sol["burnout_height"][0]),
                     float(sol["burnout_velocity"][0]))
     apex = Event(float(sol["apex_t"][0]), float(sol["apex_height"][0]), 0.0)
-    panels = pw.dtds.shape[1]
-    estimate = float(sol["error_estimate"][0])
-    method = (f"Gauss-Legendre quadrature over x on {panels} panels of {grid.n} nodes"
-              + ("" if np.isnan(estimate) else f", estimated relative error {estimate:.1e}"))
+    method, estimate = method_text("x", pw, float(sol["error_estimate"][0]))
     return Flight(
         t=d["t"], pressure=P, temperature=wj.air_temperature(r.T0, x0, x, r.gamma),
         exhaust_velocity=v, thrust=wf.thrust(P, r.p_atm, r.nozzle_area),
@@ -327,6 +316,5 @@ def _flight(rocket: WaterRocket, sol: dict, q: dict, samples: int, nodes) -> Fli
         acceleration=np.where(on_pad, 0.0, a), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
         liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
-        rocket=r, method=method, error_estimate=None if np.isnan(estimate) else estimate,
-        water_position=x, kinetic_power=wj.kinetic_power(r.nozzle_area, r.rho, v),
+        rocket=r, method=method, error_estimate=estimate, water_position=x, kinetic_power=wj.kinetic_power(r.nozzle_area, r.rho, v),
         work_power=wj.atmosphere_work_power(r.p_atm, r.nozzle_area, v), notes=tuple(notes))

@@ -79,27 +79,16 @@ def fly_strictly(rocket):
         return rocket.fly()
 
 
-def scales(f):
-    """Each quantity's scale, as in the contract: its size, and at least what gravity alone
-    gives over the burn (g t_b, g t_b²/2) for velocities and heights."""
-    t = max(f.burnout.t, f.apex.t, 1e-300)
-    gt = f.g * f.burnout.t
-    V = max(float(np.max(np.abs(f.velocity))), abs(f.burnout.velocity), gt, 1e-300)
-    X = max(float(np.max(np.abs(f.height))), abs(f.apex.height), gt * f.burnout.t / 2,
-            1e-300)
-    return dict(burnout_t=t, apex_t=t, burnout_velocity=V, burnout_height=X, apex_height=X)
-
-
 def check_invariants(f):
     for name, series in f.series().items():
         assert np.all(np.isfinite(series)), name
     assert np.all(np.diff(f.t) >= 0)
-    assert f.apex.height >= f.burnout.height - 1e-12 * scales(f)["burnout_height"]
+    assert f.apex.height >= f.burnout.height - 1e-12 * f.scales()["burnout_height"]
     assert f.error_estimate is not None and f.error_estimate <= CONTRACT
 
 
 def compare(f, ref, keys=integrate.QUANTITIES):
-    sc = scales(f)
+    sc = f.scales()                       # the contract's scales (rocketbook.flight)
     got = dict(burnout_t=f.burnout.t, burnout_velocity=f.burnout.velocity,
                burnout_height=f.burnout.height, apex_t=f.apex.t, apex_height=f.apex.height)
     for key in keys:
