@@ -12,17 +12,26 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Event:
-    """A moment of the flight: time [s], height [m], upward velocity [m/s]."""
+    """A moment of the flight: time [s], height [m], upward (vertical) velocity [m/s],
+    distance downrange [m] (0 for a vertical flight) and speed |velocity vector| [m/s]
+    (``None`` given: the magnitude of ``velocity``, right for a vertical flight)."""
 
     t: float
     height: float
     velocity: float
+    downrange: float = 0.0
+    speed: float | None = None
+
+    def __post_init__(self):
+        if self.speed is None:
+            object.__setattr__(self, "speed", abs(self.velocity))
 
 
 _SERIES = ("t", "pressure", "temperature", "exhaust_velocity", "thrust", "mass", "acceleration",
            "velocity", "height")
 _OPTIONAL = ("water_position", "density", "exit_density", "exit_temperature", "exit_pressure",
-             "choked", "kinetic_power", "work_power", "internal_energy_power")
+             "choked", "kinetic_power", "work_power", "internal_energy_power", "downrange",
+             "speed", "heading", "drag", "phase")
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,7 +51,15 @@ class Flight:
     apex values (``None`` where there is none: fixed-rule runs, the faithful BASIC ports).
 
     Events: ``liftoff`` (when the net force first lifts the rocket off the pad; t = 0 unless the
-    initial thrust is below the weight), ``burnout`` (end of the powered phase) and ``apex``.
+    initial thrust is below the weight), ``water_out`` (the water is gone or the jet stopped;
+    ``burnout`` when there is no air pulse), ``burnout`` (end of all thrust), ``apex`` and
+    ``landing`` (back at the launch height).  Without a ``coast_path`` the coast is the
+    paper's, without drag.
+
+    The whole flight (``rocketbook.whole``) adds the series ``downrange`` [m], ``speed``
+    [m/s] (along the heading), ``heading`` [degrees above the horizontal], ``drag`` [N] and
+    ``phase`` (0 tube, 1 water, 2 air pulse); there ``velocity`` is the vertical component
+    and ``acceleration`` the rate of change of the speed along the heading.
     """
 
     t: np.ndarray
@@ -71,6 +88,15 @@ class Flight:
     internal_energy_power: np.ndarray | None = None
     notes: tuple = field(default=())
     error_estimate: float | None = None
+    water_out: Event | None = None
+    landing: Event | None = None
+    rail_exit: Event | None = None
+    coast_path: object = None
+    downrange: np.ndarray | None = None
+    speed: np.ndarray | None = None
+    heading: np.ndarray | None = None
+    drag: np.ndarray | None = None
+    phase: np.ndarray | None = None
 
     def __post_init__(self):
         n = len(self.t)
@@ -84,12 +110,26 @@ class Flight:
             arr = arr.copy()
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
+        if self.water_out is None:
+            object.__setattr__(self, "water_out", self.burnout)
+        if self.landing is None:
+            b = self.burnout
+            # the paper's coast: a parabola from burnout back to the launch height
+            disc = b.velocity**2 + 2 * self.g * b.height
+            dt = (b.velocity + np.sqrt(disc)) / self.g if disc >= 0 else np.nan
+            if np.isfinite(dt):
+                object.__setattr__(self, "landing", Event(
+                    b.t + float(dt), 0.0, float(b.velocity - self.g * dt)))
 
     def coast(self, t) -> tuple[np.ndarray, np.ndarray]:
-        """Height and velocity at times ``t`` >= burnout (free flight under g, no drag)."""
+        """Height and (vertical) velocity at times ``t`` >= burnout: the paper's free flight
+        under g, or with the whole flight's options the coast with drag (to the landing)."""
         dt = np.asarray(t, dtype=float) - self.burnout.t
         if np.any(dt < -1e-12):
             raise ValueError("coast(t) needs times at or after burnout")
+        if self.coast_path is not None:
+            _, h, vz = self.coast_path(np.asarray(t, dtype=float))
+            return h, vz
         b = self.burnout
         return b.height + b.velocity * dt - 0.5 * self.g * dt**2, b.velocity - self.g * dt
 
@@ -103,7 +143,9 @@ class Flight:
         if until == "apex":
             t_end = self.apex.t
         elif until == "ground":
-            t_end = b.t + (b.velocity + np.sqrt(b.velocity**2 + 2 * self.g * b.height)) / self.g
+            t_end = self.landing.t if self.landing is not None else np.nan
+            if not np.isfinite(t_end):
+                raise ValueError("this flight does not come back to its launch height")
         else:
             raise ValueError("until must be 'apex' or 'ground'")
         tc = np.linspace(b.t, max(t_end, b.t), n)[1:]

@@ -5,9 +5,14 @@ import numpy as np
 
 QUANTITIES = ("apex_height", "apex_t", "burnout_t", "burnout_velocity", "burnout_height",
               "error_estimate")
+WHOLE = tuple(f"{e}_{k}" for e in ("water_out", "burnout", "apex", "landing")
+              for k in ("t", "height", "velocity", "speed", "downrange")) + (
+    "liftoff_t", "rail_exit_t", "thrust_work", "drag_work", "powered_drag_work")
+"""Further quantities of a rocket with the whole flight's options (``rocketbook.whole``)."""
 
 
-def sweep(rocket, quantity: str = "apex_height", **arrays) -> np.ndarray:
+def sweep(rocket, quantity: str = "apex_height", tolerance: float | None = None,
+          **arrays) -> np.ndarray:
     """Evaluate ``quantity`` for ``rocket`` with some parameters replaced by arrays.
 
     The keyword arrays broadcast by NumPy's rules, e.g.
@@ -16,20 +21,33 @@ def sweep(rocket, quantity: str = "apex_height", **arrays) -> np.ndarray:
     ``apex_height`` (default), ``apex_t``, ``burnout_t``, ``burnout_velocity``,
     ``burnout_height``, or ``error_estimate`` (the solver's estimate of the relative error of
     those five, which every element meets: see the accuracy contract in rocketbook.water).
+    A ``WaterRocket`` with any option of the whole flight on (or an option among the
+    arrays) also has every event of ``rocketbook.sweep.WHOLE``, e.g.
+    ``landing_downrange``, and ``tolerance`` sets its error target.
     Every element is validated before anything is integrated: a bad value raises ValueError
     naming the parameter; an element the solver cannot resolve raises
     ``rocketbook.integrate.ConvergenceError``.
     """
-    if quantity not in QUANTITIES:
-        raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
+    if quantity not in QUANTITIES + WHOLE:
+        raise ValueError(f"quantity must be one of {QUANTITIES + WHOLE}, got {quantity!r}")
     params = rocket.params()
     unknown = set(arrays) - set(params)
     if unknown:
         raise TypeError(f"{type(rocket).__name__} has no parameter(s) {sorted(unknown)}; "
                         f"its parameters are {sorted(params)}")
     params.update(arrays)
-    values = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in params.values()))
+    # options left to their derived defaults (None, also as an array of Nones)
+    unset = {k for k, v in params.items()
+             if v is None or (np.asarray(v).dtype == object
+                              and all(e is None for e in np.asarray(v).ravel()))}
+    given = [k for k in params if k not in unset]
+    values = np.broadcast_arrays(*(np.asarray(params[k], dtype=float) for k in given))
     shape = values[0].shape
-    flat = {k: v.ravel() for k, v in zip(params, values)}
-    result = type(rocket)._batch(flat)
+    flat = {k: v.ravel() for k, v in zip(given, values)}
+    flat.update({k: None for k in unset})
+    kwargs = {} if tolerance is None else {"tolerance": tolerance}
+    result = type(rocket)._batch(flat, **kwargs)
+    if quantity not in result:
+        raise ValueError(f"{quantity!r} is a quantity of the whole flight: switch one of its "
+                         "options on (e.g. drag_coefficient) to sweep it")
     return np.asarray(result[quantity], dtype=float).reshape(shape)

@@ -63,3 +63,23 @@ F = sp.Symbol("F", real=True)                     # thrust [N]
 P_w = sp.Symbol("P_w", nonnegative=True)          # pressure charged with the exit work [Pa]
 
 __all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)]
+
+# --- the whole flight (chapters 8-12, beyond the paper) -----------------------------------
+C_D = sp.Symbol("C_D", positive=True)             # drag coefficient
+A = sp.Symbol("A", positive=True)                 # frontal area for the drag [m^2]
+rho_a = sp.Symbol("rho_a", positive=True)         # density of the outside air [kg/m^3]
+D = sp.Symbol("D", nonnegative=True)              # drag force [N]
+v_t = sp.Symbol("v_t", positive=True)             # terminal speed [m/s]
+V_b = sp.Symbol("V_b", positive=True)             # speed at the start of the coast [m/s]
+H = sp.Symbol("H", positive=True)                 # height of a fall [m]
+theta = sp.Symbol("theta", real=True)             # heading above the horizontal [rad]
+C_v = sp.Symbol("C_v", positive=True)             # velocity coefficient of the nozzle
+K = sp.Symbol("K", nonnegative=True)              # head-loss coefficient of the neck
+f = sp.Symbol("f", real=True)                     # specific force along the axis [m/s^2]
+u2 = sp.Symbol("u2", nonnegative=True)            # squared jet speed u^2 [m^2/s^2]
+m_a = sp.Symbol("m_a", nonnegative=True)          # mass of the air on board [kg]
+A_t = sp.Symbol("A_t", positive=True)             # launch-tube cross-section [m^2]
+L_t = sp.Symbol("L_t", positive=True)             # launch-tube length [m]
+s = sp.Symbol("s", nonnegative=True)              # distance travelled up the tube [m]
+
+__all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)]

@@ -63,6 +63,11 @@ def _generated():
     return water_jet, water_flight
 
 
+PAPER = ("p0", "fill", "p_atm", "bottle_area", "length", "nozzle_area", "dry_mass", "T0",
+         "gamma", "rho", "g")
+"""The paper's parameters; the other fields of ``WaterRocket`` are the whole flight's."""
+
+
 def validate(p: dict) -> dict:
     """Check a dict of (array) parameters; return them as float arrays. Raises ValueError."""
     q = {
@@ -103,35 +108,91 @@ class WaterRocket(Model):
     gamma: float = 1.4
     rho: float = 1000.0
     g: float = 9.8
+    # the whole flight (rocketbook.whole, chapters 8-12): every option off by default
+    air_pulse: bool = False
+    drag_coefficient: float = 0.0
+    frontal_area: float | None = None
+    air_density: float | None = None
+    velocity_coefficient: float = 1.0
+    inertial_head: bool = False
+    air_mass: bool = False
+    launch_angle: float = 90.0
+    rail_length: float = 0.0
+    launch_tube_length: float = 0.0
+    launch_tube_area: float | None = None
+    molar_mass: float = 0.029
+    R: float = 8.31
 
     def __post_init__(self):
-        self._store(validate(self.params()))
+        from . import whole
+        params = self.params()
+        paper = {k: params[k] for k in PAPER}
+        self._store(validate(paper))
+        options = {k: v for k, v in params.items() if k not in PAPER}
+        for name, value in options.items():
+            if np.ndim(value) != 0:
+                raise ValueError(f"{name} must be a scalar for a single rocket "
+                                 "(use rocketbook.sweep for arrays)")
+        whole.prepare(whole.validate(dict(validate(paper), **options)))   # raises if bad
+        for name, value in options.items():
+            if name in whole.FLAGS:
+                value = bool(whole._flag(name, value))
+            elif value is not None:
+                value = float(value)
+            object.__setattr__(self, name, value)
+
+    @property
+    def whole_flight(self) -> bool:
+        """True when any option of the whole flight is on (``fly`` then uses
+        ``rocketbook.whole``); False for the paper's model."""
+        from . import whole
+        return not whole.is_paper(self.params())
 
     @property
     def x0(self) -> float:
         """Initial air-column length [m]."""
         return self.length * (1 - self.fill)
 
-    def fly(self, samples: int = 401, nodes: int | None = None) -> Flight:
+    def fly(self, samples: int = 401, nodes: int | None = None,
+            tolerance: float | None = None) -> Flight:
         """Solve the flight; the powered phase is sampled at ``samples`` points.
 
         The result carries an error estimate (``Flight.error_estimate``) that met the
         accuracy contract of the module docstring, or ``ConvergenceError`` is raised.
         ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
-        refinement, no estimate), for convergence studies.
+        refinement, no estimate), for convergence studies.  With any option of the whole
+        flight on, ``rocketbook.whole`` flies the rocket (``tolerance``: its error target,
+        default ``whole.TOLERANCE``).
         """
         if samples < 2:
             raise ValueError("samples must be at least 2")
         if nodes is not None and int(nodes) < 2:
             raise ValueError("nodes must be at least 2")
-        p = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in self.params().items()}
+        if self.whole_flight:
+            from . import whole
+            return whole.flight(self, samples, nodes, tolerance)
+        if tolerance is not None:
+            raise ValueError("tolerance applies to the whole flight's options only; the "
+                             "paper's model meets rocketbook.integrate.TOLERANCE")
+        p = {k: np.atleast_1d(np.asarray(getattr(self, k), dtype=float)) for k in PAPER}
         sol, q = _solve(p, nodes=nodes)
         return _flight(self, sol, q, samples, nodes)
 
     @staticmethod
-    def _batch(params: dict) -> dict:
-        """Burnout and apex for a dict of broadcast parameter arrays (used by sweep)."""
-        return _solve(validate(params))[0]
+    def _batch(params: dict, tolerance: float | None = None) -> dict:
+        """Burnout and apex (and, with the whole flight's options, every event) for a dict
+        of broadcast parameter arrays (used by sweep)."""
+        from . import whole
+        paper = validate({k: params[k] for k in PAPER})
+        if whole.is_paper(params):
+            if tolerance is not None:
+                raise ValueError("tolerance applies to the whole flight's options only")
+            return _solve(paper)[0]
+        options = {k: v for k, v in params.items() if k not in PAPER}
+        q = whole.validate(dict(paper, **options))
+        q = {k: np.ravel(v) for k, v in q.items()}
+        return whole.solve(q, _describe({k: q[k] for k in params if q.get(k) is not None}),
+                           tolerance=tolerance)
 
 
 # --- the solver ---------------------------------------------------------------------------

@@ -152,9 +152,16 @@ def test_gas_sweep_agrees_with_fly_and_stays_silent(rockets):
 BAD_VALUES = st.sampled_from([float("nan"), float("inf"), -float("inf"), -1.0, 0.0])
 
 
+# the whole flight's options for which zero is a valid value (off, or no drag, rail, tube)
+ZERO_IS_VALID = {"drag_coefficient", "rail_length", "launch_tube_length", "air_density",
+                 "air_pulse", "inertial_head", "air_mass"}
+
+
 def check_refusal(model, name, value):
     if name == "p_atm" and value == 0.0:
         value = 2e6                                   # vacuum is valid; above p0 is not
+    if name in ZERO_IS_VALID and value == 0.0:
+        value = -0.5                                  # zero is valid; a negative is not
     with pytest.raises(ValueError, match=rf"\b{name}\b"):
         model(**{name: value})
 

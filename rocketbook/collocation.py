@@ -1,0 +1,180 @@
+"""Spectral collocation for the whole flight's motion over a phase's natural variable.
+
+A phase of the whole flight (``rocketbook.whole``) runs over a variable σ ∈ [-1, 1] that maps
+onto its natural variable (the air-column length x, the air's density, the distance up the
+launch tube): the gas state is a known function of it, and so is everything that does not
+depend on the motion.  What does depend on the motion (the speed V and the heading θ, through
+the drag and the turning of the velocity) solves an ODE in σ.  On panels of Gauss-Legendre
+nodes the ODE becomes the fixed point
+
+    Y(σ_i) = Y(start of panel) + ∫ G(Y) dσ      (the integral of the node values' interpolant),
+
+solved by Picard iteration over the whole phase at once and vectorised over a batch of rockets.
+Picard iteration converges for any Lipschitz right-hand side and any span (its error after k
+sweeps is bounded by (L·τ)^k/k!, τ the phase's duration), and for a water rocket's phase
+L·τ is well below 1: a handful of sweeps.  Collocation at n Gauss nodes per panel is the
+n-stage Gauss-Legendre Runge-Kutta method, of order 2n, with the panel as the step.
+
+Quantities that nothing else depends on (time, position, the energy integrals) are passive:
+once the active ones have converged they are integrated once with the same matrices.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.polynomial import legendre as _leg
+
+from .integrate import ConvergenceError
+
+PICARD_TOL = 1e-14
+"""A Picard sweep has converged when no active value changes by more than this, relative to
+its scale (the largest magnitude it takes over the phase)."""
+
+PICARD_MAX = 400
+
+
+def nodes(edges: np.ndarray, grid) -> tuple[np.ndarray, np.ndarray]:
+    """σ at the Gauss nodes of every panel, (rows, panels, n), and the panels' half-widths
+    (rows, panels)."""
+    half = (edges[:, 1:] - edges[:, :-1]) / 2
+    mid = (edges[:, 1:] + edges[:, :-1]) / 2
+    return mid[..., None] + half[..., None] * grid.nodes, half
+
+
+def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
+    """Running integrals of the node derivatives G (rows, panels, n, k) from y0 (rows, k):
+    the values at the nodes (rows, panels, n, k), at the panel starts (rows, panels, k) and at
+    the end of the phase (rows, k)."""
+    rows, panels, n, k = G.shape
+    G = G * half[..., None, None]
+    if k == 1:
+        g = G[..., 0]
+        local, totals = (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
+    else:
+        # nodes first: one matrix product for every row, panel and component
+        flat = np.ascontiguousarray(np.moveaxis(G, 2, 0)).reshape(n, -1)
+        local = np.moveaxis((grid.cumulative @ flat).reshape(n, rows, panels, k), 0, 2)
+        totals = (grid.weights @ flat).reshape(rows, panels, k)
+    ends = y0[:, None, :] + np.cumsum(totals, axis=1)
+    starts = ends - totals
+    return starts[:, :, None, :] + local, starts, ends[:, -1, :]
+
+
+GLOBAL_SWEEPS = 30
+"""Picard sweeps over the whole phase at once before falling back to panel by panel."""
+
+
+def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray,
+           describe=None, sequential: bool = False):
+    """Solve Y' = derivative(Y, p) (d/dσ, at the nodes) from y0 (rows, k) by Picard
+    iteration: over the whole phase at once (p is None: Y holds every panel), which needs
+    the fewest array operations and converges whenever the phase is short against the
+    motion's own time scales (the powered phases); else, or with ``sequential``, panel after
+    panel (p the panel, Y its nodes), the Gauss-Legendre Runge-Kutta step solved by fixed
+    point, which converges whenever each panel is.
+
+    ``floor`` (rows, k): the smallest scale each component is judged against.  Returns the
+    node values (rows, panels, n, k), the panel starts (rows, panels, k) and the end values
+    (rows, k).
+    """
+    rows, panels = half.shape
+    k = y0.shape[1]
+    if not sequential:
+        Y = np.broadcast_to(y0[:, None, None, :], (rows, panels, grid.n, k))
+        scale = None
+        with np.errstate(all="ignore"):
+            for _ in range(GLOBAL_SWEEPS):
+                new, starts, end = accumulate(derivative(Y, None), y0, half, grid)
+                if scale is None:
+                    scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
+                change = np.abs(new - Y)
+                ok = change <= PICARD_TOL * scale
+                Y = new
+                if ok.all():
+                    return Y, starts, end
+                if not np.isfinite(new).all() or (change > 1e-2 * scale).any() and _ > 8:
+                    break               # diverging, or too slow: panel by panel instead
+    Y = np.empty((rows, panels, grid.n, k))
+    starts = np.empty((rows, panels, k))
+    y = y0
+    for p in range(panels):
+        h = half[:, p:p + 1]
+        Yp = np.broadcast_to(y[:, None, None, :], (rows, 1, grid.n, k))
+        scale = None
+        for _ in range(PICARD_MAX):
+            new, _, end = accumulate(derivative(Yp, p), y, h, grid)
+            if scale is None:
+                scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
+            ok = np.abs(new - Yp) <= PICARD_TOL * scale
+            Yp = new
+            if ok.all() or not np.isfinite(new).all():
+                break
+        if not ok.all():
+            first = int(np.argmax(~ok.all(axis=(1, 2, 3))))
+            who = describe(first) if describe else f"row {first}"
+            raise ConvergenceError(f"the motion did not converge over a panel of {who}")
+        Y[:, p] = Yp[:, 0]
+        starts[:, p] = y
+        y = end
+    return Y, starts, y
+
+
+def interpolate(values: np.ndarray, edges: np.ndarray, sigma: np.ndarray, grid):
+    """Values (rows, panels, n, k) at one σ per row (rows,): the panel's polynomial
+    interpolant, evaluated there (rows, k)."""
+    panel = np.clip(np.sum(edges[:, 1:-1] <= sigma[:, None], axis=1), 0, edges.shape[1] - 2)
+    a = np.take_along_axis(edges, panel[:, None], 1)[:, 0]
+    b = np.take_along_axis(edges, panel[:, None] + 1, 1)[:, 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        xi = np.where(b > a, 2 * (sigma - a) / (b - a) - 1, 0.0)
+    rows = np.arange(values.shape[0])
+    basis = grid.interpolation(xi)                          # (rows, n)
+    return np.einsum("rn,rnk->rk", basis, values[rows, panel])
+
+
+def first_root(values: np.ndarray, start: np.ndarray, end: np.ndarray, edges: np.ndarray,
+               grid, target: np.ndarray, rising: bool):
+    """Where a component first crosses ``target`` (rows,) over a phase, going up (``rising``)
+    or down: σ of the crossing (NaN where none) from the node values (rows, panels, n), the
+    value at the start (rows,) and at the end (rows,) of the phase.
+
+    The crossing is bracketed between consecutive known values (start, nodes, end), then
+    located on the panel's interpolating polynomial: bisection, then Newton steps kept inside
+    the bracket, so it is as accurate as the solution itself.
+    """
+    rows, panels, n = values.shape
+    sig, _ = nodes(edges, grid)
+    seq_v = np.concatenate([start[:, None], values.reshape(rows, -1), end[:, None]], axis=1)
+    seq_s = np.concatenate([edges[:, :1], sig.reshape(rows, -1), edges[:, -1:]], axis=1)
+    sign = 1.0 if rising else -1.0
+    d = (seq_v - target[:, None]) * sign
+    cross = (d[:, :-1] < 0) & (d[:, 1:] >= 0)
+    found = cross.any(axis=1)
+    k = np.argmax(cross, axis=1)
+    lo = np.take_along_axis(seq_s, k[:, None], 1)[:, 0]
+    hi = np.take_along_axis(seq_s, k[:, None] + 1, 1)[:, 0]
+    # the panel holding the bracket, and its interpolant's Legendre coefficients
+    mid = 0.5 * (lo + hi)
+    panel = np.clip(np.sum(edges[:, 1:-1] <= mid[:, None], axis=1), 0, panels - 1)
+    a = np.take_along_axis(edges, panel[:, None], 1)[:, 0]
+    b = np.take_along_axis(edges, panel[:, None] + 1, 1)[:, 0]
+    width = np.where(b > a, b - a, 1.0)
+    coef = np.einsum("ij,rj->ri", grid.coefficients, values[np.arange(rows), panel])
+    dcoef = _leg.legder(coef.T).T
+    t0 = np.nan_to_num(target)
+
+    def f(s):
+        xi = 2 * (s - a) / width - 1
+        return (_leg.legval(xi, coef.T, tensor=False) - t0) * sign
+
+    for _ in range(8):
+        m = 0.5 * (lo + hi)
+        up = f(m) >= 0
+        hi, lo = np.where(up, m, hi), np.where(up, lo, m)
+    s = 0.5 * (lo + hi)
+    for _ in range(6):
+        xi = 2 * (s - a) / width - 1
+        slope = _leg.legval(xi, dcoef.T, tensor=False) * 2 / width * sign
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(slope != 0, f(s) / slope, 0.0)
+        s = np.clip(s - np.nan_to_num(step), lo, hi)
+    return np.where(found, s, np.nan)
