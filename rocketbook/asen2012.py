@@ -156,7 +156,8 @@ def _rhs(t, y, c):
 def fly(rtol=1e-3, atol=1e-6, **overrides) -> dict:
     """Integrate the case (``overrides`` go to ``verification_case``).
 
-    Returns ``max_height`` [m above the ground, the launch point being z0 = 0.25 m above it]
+    Returns ``stand_exit_angle`` (the velocity's direction leaving the stand, degrees),
+    ``max_height`` [m above the ground, the launch point being z0 = 0.25 m above it]
     and ``range`` [m, downrange x where z first returns to 0, the ground], both from the dense
     solution, with ``max_height_above_launch`` and ``range_at_launch_height`` (x where z comes
     back down to z0) for comparing with a model that starts on the ground; the MATLAB's own
@@ -210,6 +211,8 @@ def fly(rtol=1e-3, atol=1e-6, **overrides) -> dict:
     below = np.flatnonzero(sol.y[1] < 0)
     n = below[0] if below.size else len(sol.t)
     xs, zs = sol.y[0][:n], sol.y[1][:n]
+    t_stand = first(2)
+    at_stand = sol.sol(t_stand)
     return {
         "max_height": float(sol.sol(t_apex)[1]),
         "range": float(sol.sol(t_landing)[0]),
@@ -217,7 +220,10 @@ def fly(rtol=1e-3, atol=1e-6, **overrides) -> dict:
         "range_at_launch_height": float(sol.sol(t_launch_height)[0]),
         "matlab_max_height": math.floor(zs.max() * 100) / 100,
         "matlab_range": math.floor(xs.max() * 100) / 100,
-        "t_stand": first(2),
+        "t_stand": t_stand,
+        # the direction of the velocity when the rocket leaves the stand [degrees]: below
+        # the launch angle, because the stand does not hold the rocket against gravity
+        "stand_exit_angle": math.degrees(math.atan2(at_stand[3], at_stand[2])),
         "t_water_out": first(0),
         "t_air_out": first(1),
         "t_apex": t_apex,

@@ -94,6 +94,8 @@ def main(argv=None):
     if importlib.util.find_spec("rocketbook.bench_gas") is not None:   # the gas rocket's cases
         from rocketbook import bench_gas
         bench_gas.gas_cases(report)
+    from rocketbook import bench_whole                                 # the whole flight
+    bench_whole.whole_cases(report)
     return rows
 
 

@@ -23,7 +23,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.polynomial import legendre as _leg
 
-from .integrate import ConvergenceError
 
 PICARD_TOL = 1e-14
 """A Picard sweep has converged when no active value changes by more than this, relative to
@@ -59,8 +58,9 @@ def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     return starts[:, :, None, :] + local, starts, ends[:, -1, :]
 
 
-GLOBAL_SWEEPS = 30
-"""Picard sweeps over the whole phase at once before falling back to panel by panel."""
+GLOBAL_SWEEPS = 80
+"""At most this many Picard sweeps over the whole phase at once (while each shrinks the
+change by at least 30 %) before falling back to panel by panel."""
 
 
 def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray,
@@ -74,25 +74,28 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
 
     ``floor`` (rows, k): the smallest scale each component is judged against.  Returns the
     node values (rows, panels, n, k), the panel starts (rows, panels, k) and the end values
-    (rows, k).
+    (rows, k); rows whose fixed point does not settle on some panel get NaN from there on
+    (their panels are too long: the caller's error estimate then asks for shorter ones).
     """
     rows, panels = half.shape
     k = y0.shape[1]
     if not sequential:
         Y = np.broadcast_to(y0[:, None, None, :], (rows, panels, grid.n, k))
-        scale = None
+        scale, last = None, np.inf
         with np.errstate(all="ignore"):
-            for _ in range(GLOBAL_SWEEPS):
+            for sweep in range(GLOBAL_SWEEPS):
                 new, starts, end = accumulate(derivative(Y, None), y0, half, grid)
                 if scale is None:
                     scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
                 change = np.abs(new - Y)
-                ok = change <= PICARD_TOL * scale
                 Y = new
-                if ok.all():
+                if (change <= PICARD_TOL * scale).all():
                     return Y, starts, end
-                if not np.isfinite(new).all() or (change > 1e-2 * scale).any() and _ > 8:
-                    break               # diverging, or too slow: panel by panel instead
+                worst = float(np.max(change / scale))
+                # diverging, or contracting too slowly to finish: panel by panel instead
+                if not np.isfinite(worst) or (sweep > 4 and worst > 0.7 * last):
+                    break
+                last = worst
     Y = np.empty((rows, panels, grid.n, k))
     starts = np.empty((rows, panels, k))
     y = y0
@@ -106,12 +109,13 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
                 scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
             ok = np.abs(new - Yp) <= PICARD_TOL * scale
             Yp = new
-            if ok.all() or not np.isfinite(new).all():
+            if ok.all():
                 break
         if not ok.all():
-            first = int(np.argmax(~ok.all(axis=(1, 2, 3))))
-            who = describe(first) if describe else f"row {first}"
-            raise ConvergenceError(f"the motion did not converge over a panel of {who}")
+            # those rows' panels are too long for the fixed point: NaN, so that their
+            # error estimate is infinite and the caller halves the panels
+            Yp = np.where(ok.all(axis=(1, 2, 3))[:, None, None, None], Yp, np.nan)
+            end = np.where(ok.all(axis=(1, 2, 3))[:, None], end, np.nan)
         Y[:, p] = Yp[:, 0]
         starts[:, p] = y
         y = end

@@ -53,7 +53,9 @@ class Flight:
     Events: ``liftoff`` (when the net force first lifts the rocket off the pad; t = 0 unless the
     initial thrust is below the weight), ``water_out`` (the water is gone or the jet stopped;
     ``burnout`` when there is no air pulse), ``burnout`` (end of all thrust), ``apex`` and
-    ``landing`` (back at the launch height).  Without a ``coast_path`` the coast is the
+    ``landing`` (back at the launch height); with the whole flight's options also
+    ``tube_exit`` (the bottle leaves its launch tube) and ``rail_exit`` (the heading is
+    free from then on).  Without a ``coast_path`` the coast is the
     paper's, without drag.
 
     The whole flight (``rocketbook.whole``) adds the series ``downrange`` [m], ``speed``
@@ -91,6 +93,7 @@ class Flight:
     water_out: Event | None = None
     landing: Event | None = None
     rail_exit: Event | None = None
+    tube_exit: Event | None = None
     coast_path: object = None
     downrange: np.ndarray | None = None
     speed: np.ndarray | None = None
@@ -112,7 +115,7 @@ class Flight:
             object.__setattr__(self, name, arr)
         if self.water_out is None:
             object.__setattr__(self, "water_out", self.burnout)
-        if self.landing is None:
+        if self.landing is None and self.coast_path is None:
             b = self.burnout
             # the paper's coast: a parabola from burnout back to the launch height
             disc = b.velocity**2 + 2 * self.g * b.height

@@ -5,7 +5,7 @@ import numpy as np
 
 QUANTITIES = ("apex_height", "apex_t", "burnout_t", "burnout_velocity", "burnout_height",
               "error_estimate")
-WHOLE = tuple(f"{e}_{k}" for e in ("water_out", "burnout", "apex", "landing")
+WHOLE = tuple(f"{e}_{k}" for e in ("tube_exit", "water_out", "burnout", "apex", "landing")
               for k in ("t", "height", "velocity", "speed", "downrange")) + (
     "liftoff_t", "rail_exit_t", "thrust_work", "drag_work", "powered_drag_work")
 """Further quantities of a rocket with the whole flight's options (``rocketbook.whole``)."""
@@ -21,9 +21,10 @@ def sweep(rocket, quantity: str = "apex_height", tolerance: float | None = None,
     ``apex_height`` (default), ``apex_t``, ``burnout_t``, ``burnout_velocity``,
     ``burnout_height``, or ``error_estimate`` (the solver's estimate of the relative error of
     those five, which every element meets: see the accuracy contract in rocketbook.water).
-    A ``WaterRocket`` with any option of the whole flight on (or an option among the
-    arrays) also has every event of ``rocketbook.sweep.WHOLE``, e.g.
-    ``landing_downrange``, and ``tolerance`` sets its error target.
+    A ``WaterRocket`` with any option of the whole flight away from its default (on the
+    rocket or in some element of the arrays) is flown by ``rocketbook.whole``, which also
+    gives every quantity of ``rocketbook.sweep.WHOLE``, e.g. ``landing_downrange``, and
+    ``tolerance`` sets its error target.
     Every element is validated before anything is integrated: a bad value raises ValueError
     naming the parameter; an element the solver cannot resolve raises
     ``rocketbook.integrate.ConvergenceError``.

@@ -466,7 +466,7 @@ def _tube(r, level, grid, describe):
     node_state[..., S_] = s
     node_state[..., WT], node_state[..., WD] = P3[..., 1], P3[..., 2]
     seg = dict(phase="tube", edges=edges, Y=node_state, start=np.zeros((rows, K_STATE)),
-               end=y, grid=grid, pad=np.zeros(rows, bool), sub=np.arange(rows))
+               end=y.copy(), grid=grid, pad=np.zeros(rows, bool), sub=np.arange(rows))
     seg["start"][:, TH] = r["theta0"]
     return y, seg
 
@@ -484,6 +484,18 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     g, k, vertical = r["g"][:, None, None], r["k"][:, None, None], r["vertical"][:, None, None]
     pad3, free3 = pad[:, None, None], (free & ~r["vertical"])[:, None, None]
     t_sig, thrust, m, extra = phase.rates(r, a, b, sig, pad=pad)
+    # panels short against the drag's time scale M/(kV) (a light bottle with a large
+    # frontal area), so that the fixed point settles on each
+    tau = np.einsum("rpn,n->r", np.nan_to_num(t_sig) * half[..., None], grid.weights)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        v_est = np.abs(y0[:, V_]) + np.nanmax(thrust / m, axis=(1, 2)) * tau
+        stiff = np.nan_to_num(r["k"] * v_est / np.nanmin(m, axis=(1, 2)) * tau)
+    per_panel = 2 * float(np.max(stiff, initial=0.0)) / edges.shape[1]
+    extra_level = int(np.ceil(np.log2(max(per_panel, 1.0))))
+    if extra_level:
+        edges = refine(edges, min(extra_level, 9))
+        sig, half = nodes(edges, grid)
+        t_sig, thrust, m, extra = phase.rates(r, a, b, sig, pad=pad)
     dependent = phase.depends_on_speed(r)
     sgn = (np.ones(rows) if sign is None else sign)[:, None, None]
 
@@ -536,7 +548,7 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     state = np.zeros(Y.shape[:3] + (K_STATE,))
     state[..., V_], state[..., TH] = V, th
     state[..., cols] = Pn
-    seg = dict(phase=phase.name, edges=edges, Y=state, start=y0.copy(), end=y, grid=grid,
+    seg = dict(phase=phase.name, edges=edges, Y=state, start=y0.copy(), end=y.copy(), grid=grid,
                a=a, b=b, pad=pad, free=free, thrust=thrust, mass=m, extra=extra,
                sign=sgn[:, 0, 0])
     return y, seg
@@ -614,7 +626,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         lifted = lifted.copy()
         lifted[w] = found
     newly = (waiting & lifted) | newly_at_once
-    pad_rows = q_lift > a
+    pad_rows = q_lift != a                # (the air's density falls: q may decrease)
     y = y0
     if pad_rows.any():
         y, seg = _motion_rows(pad_rows, phase, r, a, q_lift, y, np.ones(rows, bool),
@@ -706,10 +718,11 @@ def _vertical_coast(r, yb, m):
     g, k = r["g"], r["k"]
     Vb, hb = yb[:, V_], yb[:, H_]
     drag = k > 0
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         vt = np.where(drag, dr.terminal_speed(r["frontal_area"], np.where(drag, r[
             "drag_coefficient"], 1.0), m, g, np.where(drag, r["air_density"], 1.0)), np.inf)
-    vts = np.where(drag, vt, 1.0)
+    drag &= vt < 1e100                      # a drag too weak to matter (and to square)
+    vts = np.where(drag, vt, 1e100)        # no drag: the rows take the drag-free forms
     t_up = np.where(drag, dr.time_to_apex(Vb, g, vts), Vb / g)
     rise = np.where(drag, dr.rise_height(Vb, g, vts), Vb**2 / (2 * g))
     H = hb + rise
@@ -736,9 +749,17 @@ def _coast(r, yb, m, level, grid, describe):
     span = np.maximum(span, np.sqrt(2 * np.maximum(np.abs(yb[:, H_]), 1e-3) / g))
     segs, start = [], cart0
     landed = np.zeros(rows, bool)
+    # panels short against the drag's own time scale m/(k V), so that the fixed point
+    # settles on each (a light bottle with a large frontal area slows within metres)
+    # (2kV/M is the drag's rate of change with speed; V is at most the burnout speed going
+    # up and below the terminal speed coming down)
+    speed0 = np.maximum(np.hypot(vx, vz), np.sqrt(g * m / np.maximum(k, 1e-300)))
+    speed0 = np.minimum(speed0, np.hypot(vx, vz) + g * span)
+    stiff = float(np.max(2 * k * speed0 / m * span, initial=0.0))
+    pieces = int(min(max(COAST_PANELS, np.ceil(stiff)), 512))
     for _ in range(40):
         edges = refine(graded_edges(np.full(rows, np.inf), np.full(rows, np.inf),
-                                    pieces=COAST_PANELS), level)
+                                    pieces=pieces), level)
         sig, half = nodes(edges, grid)
         dt = (span / 2)[:, None, None]
         g3, k3, m3 = g[:, None, None], k[:, None, None], m[:, None, None]
@@ -757,7 +778,7 @@ def _coast(r, yb, m, level, grid, describe):
         state = np.concatenate([Pn[..., :1], Y, Pn[..., 1:]], axis=-1)
         stop = np.concatenate([pend[:, :1], end, pend[:, 1:]], axis=1)
         segs.append(dict(edges=edges, Y=state, start=start, end=stop, grid=grid))
-        landed |= (stop[:, 4] < 0) & (stop[:, 2] < 0)
+        landed |= ((stop[:, 4] < 0) & (stop[:, 2] < 0)) | ~np.isfinite(stop[:, 4])
         if landed.all():
             break
         start = np.where(landed[:, None], stop, stop)
@@ -933,10 +954,10 @@ def _fly(q, level, grid, describe, keep=False):
     # rockets that never leave the pad: everything stays at the start
     never = ~lifted
     if never.any():
-        rest = np.zeros((int(never.sum()), K_STATE))
-        rest[:, TH] = q["theta0"][never]
-        apex[never] = rest
-        land[never] = rest
+        # as the paper's model reports it: the apex is where the rocket stayed, at the end
+        # of the thrust; there is no landing
+        apex[never] = ev["burnout"][never]
+        land[never] = np.nan
     ev["apex"], ev["landing"] = apex, land
     out = {}
     for name in ("tube_exit", "water_out", "burnout", "apex", "landing"):
@@ -953,6 +974,11 @@ def _fly(q, level, grid, describe, keep=False):
     out["powered_drag_work"] = ev["burnout"][:, WD]
     out["coast_mass"] = m
     out["jet_stopped"] = q["jet_stops"]
+    # a NaN in a state that every flight has: a fixed point that did not settle (its panels
+    # were too long), as against a NaN that says an event did not happen
+    out["failed"] = ~(np.isfinite(ev["water_out"]).all(axis=1)
+                      & np.isfinite(ev["burnout"]).all(axis=1)
+                      & (np.isfinite(apex[:, T_]) | ~lifted))
     if keep:
         out["segments"], out["coast_segments"] = segs, coast_segs
     return out
@@ -1025,7 +1051,7 @@ def _estimate(fine, coarse, q):
             e = np.abs(fine[k] - coarse[k]) / sc[k]
         e = np.where(np.isnan(fine[k]) & np.isnan(coarse[k]), 0.0, e)
         err = np.maximum(err, np.where(np.isnan(e), np.inf, e))
-    return err
+    return np.where(fine["failed"] | coarse["failed"], np.inf, err)
 
 
 # --- one rocket, sampled: rocketbook.Flight -------------------------------------------------
@@ -1061,7 +1087,10 @@ def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
                 nodes_fixed=nodes, tolerance=tolerance)
     q = prepare(q0)
     segs = sol["segments"]
-    powered = [s for s in segs if len(s["rows"]) and s["rows"][0] == 0]
+    # the stretches this rocket really flies (a pulse that starts below the choking
+    # pressure has an empty choked stretch, whose formulas do not apply)
+    powered = [s for s in segs if len(s["rows"]) and s["rows"][0] == 0
+               and s["end"][0, T_] > s["start"][0, T_]]
     durations = np.array([s["end"][0, T_] - s["start"][0, T_] for s in powered])
     total = max(durations.sum(), 1e-300)
     counts = np.maximum(2, np.round(samples * durations / total).astype(int))
@@ -1170,7 +1199,8 @@ def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
         downrange=arrays["downrange"], speed=arrays["speed"], heading=arrays["heading"],
         drag=arrays["drag"], phase=arrays["phase"],
         water_out=event("water_out"), landing=event("landing", required=False),
-        rail_exit=rail, coast_path=coast, notes=tuple(notes))
+        rail_exit=rail, tube_exit=event("tube_exit", required=False), coast_path=coast,
+        notes=tuple(notes))
 
 
 def _coast_path(q, sol):
@@ -1209,9 +1239,13 @@ def _coast_path(q, sol):
     def path(t):
         t = np.atleast_1d(np.asarray(t, dtype=float))
         out = np.full((len(t), 6), np.nan)
+        # the coast begins where the burn ended; rounding may place its first panel a few
+        # ulps later, so times are clamped into the coast's span
+        first, last = segs[0]["start"][0, 0], segs[-1]["end"][0, 0]
+        t = np.clip(t, first, last)
         for seg in segs:
             t0, t1 = seg["start"][0, 0], seg["end"][0, 0]
-            inside = (t >= t0) & (t <= t1)
+            inside = (t >= t0) & (t <= t1) & np.isnan(out[:, 0])
             if not inside.any():
                 continue
             sig = -1 + 2 * (t[inside] - t0) / (t1 - t0)

@@ -177,3 +177,72 @@ def test_water_refuses_bad_input_naming_the_parameter(name, value):
                               if not isinstance(v, bool))), BAD_VALUES)
 def test_gas_refuses_bad_input_naming_the_parameter(name, value):
     check_refusal(rb.GasRocket, name, value)
+
+
+# --- the whole flight (rocketbook.whole): every option, against its own reference -----------
+
+@st.composite
+def whole_rockets(draw):
+    """Rockets with the whole flight's options over a wide domain: pressures to 10 bar,
+    fill 0.05-0.9, mass ratios to 200, drag, velocity coefficient, inertial head, air mass,
+    air pulse, launch tubes, rails and launch angles from 15 to 90 degrees."""
+    p_atm = draw(st.sampled_from([1e5, 8.3e4, 5e4]))
+    p0 = draw(st.floats(1.5e5, 10e5))
+    bottle_area = draw(log_uniform(2e-3, 2e-2))
+    length = draw(st.floats(0.15, 0.8))
+    fill = draw(st.floats(0.05, 0.9))
+    water = 1000.0 * bottle_area * length * fill
+    mass_ratio = draw(log_uniform(1.05, 200.0))
+    nozzle_area = bottle_area * draw(log_uniform(5e-3, 0.2))
+    vertical = draw(st.booleans())
+    options = dict(
+        air_pulse=draw(st.booleans()), drag_coefficient=draw(st.floats(0.0, 1.2)),
+        velocity_coefficient=draw(st.floats(0.6, 1.0)), inertial_head=draw(st.booleans()),
+        air_mass=draw(st.booleans()),
+        launch_angle=90.0 if vertical else draw(st.floats(15.0, 85.0)),
+        rail_length=draw(st.floats(0.05, 1.0)) if not vertical else 0.0)
+    if draw(st.booleans()):
+        options.update(launch_tube_length=length * draw(st.floats(0.05, 0.5)),
+                       launch_tube_area=nozzle_area * draw(st.floats(0.3, 1.0)))
+    try:
+        return rb.WaterRocket(p0=p0, fill=fill, p_atm=p_atm, bottle_area=bottle_area,
+                              length=length, nozzle_area=nozzle_area,
+                              dry_mass=water / (mass_ratio - 1), **options)
+    except ValueError as e:       # a combination the model refuses (and says why)
+        note(str(e))
+        assume(False)
+
+
+@settings(**COMMON, max_examples=min(settings().max_examples, 120))
+@given(whole_rockets())
+def test_whole_flight_against_solve_ivp(rocket):
+    from rocketbook import whole
+    from rocketbook.reference import whole_flight_solve_ivp
+    try:
+        f = fly_strictly(rocket)
+    except ValueError as e:
+        # the limits found only in flight: a rail longer than the powered path, a rocket
+        # that stalls on its launch tube
+        assert "rail_length" in str(e) or "launch tube" in str(e)
+        assume(False)
+    ref = whole_flight_solve_ivp(rocket, rtol=1e-13)
+    assert (f.error_estimate or 0.0) <= whole.TOLERANCE
+    landing = f.landing or rb.Event(0.0, 0.0, 0.0)
+    scale_t = max(landing.t, f.apex.t, f.burnout.t)
+    scale_v = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, float(np.max(f.speed)))
+    scale_x = max(abs(f.apex.height), abs(landing.downrange), f.g * f.burnout.t**2 / 2)
+    scale = {"t": scale_t, "height": scale_x, "downrange": scale_x, "speed": scale_v}
+    assert (f.landing is None) == bool(np.isnan(ref["landing_t"]))
+    assert (f.liftoff is None) == bool(np.isnan(ref["liftoff_t"]))
+    if f.liftoff is not None:
+        assert abs(f.liftoff.t - ref["liftoff_t"]) <= TOL * scale_t
+    for key in whole.REPORTED:
+        if f.liftoff is None and not key.startswith(("water_out", "burnout")):
+            continue                     # it never flew: the apex is where it stayed
+        name, kind = key.rsplit("_", 1)
+        event = getattr(f, name)
+        if event is None:
+            continue
+        got = getattr(event, kind)
+        note(f"{key}: model {got!r}, reference {ref[key]!r}")
+        assert abs(got - ref[key]) <= TOL * scale[kind], key

@@ -1,0 +1,241 @@
+"""The whole flight (rocketbook.whole, chapters 8-12): its limits with closed forms, its
+agreement with the independent solve_ivp reference, the peer model, and bad options.
+
+The random-rocket agreement over the whole domain is in tests/test_properties.py."""
+import dataclasses
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import rocketbook as rb
+from rocketbook import asen2012, whole
+from rocketbook.reference import whole_flight_solve_ivp
+
+PAPER_FIELDS = ("p0", "fill", "p_atm", "bottle_area", "length", "nozzle_area", "dry_mass",
+                "T0", "gamma", "rho", "g")
+FULL = dict(p0=4e5, fill=1 / 3, drag_coefficient=0.5, air_pulse=True, air_mass=True)
+
+
+def events(f):
+    """The reported numbers of a Flight, keyed as whole.REPORTED."""
+    out = {}
+    for name in ("water_out", "burnout", "apex", "landing"):
+        e = getattr(f, name)
+        for k in ("t", "height", "velocity", "speed", "downrange"):
+            out[f"{name}_{k}"] = getattr(e, k) if e is not None else math.nan
+    return out
+
+
+def scales(f):
+    landing = f.landing or rb.Event(0.0, 0.0, 0.0)
+    t = max(landing.t, f.apex.t, f.burnout.t)
+    V = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, np.max(f.speed))
+    X = max(abs(f.apex.height), abs(landing.downrange), f.g * f.burnout.t**2 / 2)
+    return {"t": t, "height": X, "velocity": V, "speed": V, "downrange": X}
+
+
+def assert_close(f, ref, rel=1e-9, keys=whole.REPORTED):
+    sc = scales(f)
+    ev = events(f)
+    for k in keys:
+        err = abs(ev[k] - ref[k]) / sc[k.rsplit("_", 1)[1]]
+        assert err <= rel, f"{k}: model {ev[k]!r}, reference {ref[k]!r} ({err:.1e})"
+
+
+# --- the paper's model is untouched -----------------------------------------------------------
+
+def test_defaults_take_the_paper_path_bit_for_bit():
+    r = rb.WaterRocket()
+    assert not r.whole_flight
+    explicit = rb.WaterRocket(**{f.name: f.default for f in dataclasses.fields(r)})
+    a, b = r.fly(), explicit.fly()
+    for name in ("t", "velocity", "height", "thrust"):
+        assert np.array_equal(getattr(a, name), getattr(b, name))
+    assert a.burnout == b.burnout and a.apex == b.apex
+    # the new events of the paper's model: water out is burnout, landing the parabola's
+    assert a.water_out == a.burnout
+    assert a.landing.height == 0.0 and a.landing.t > a.apex.t
+
+
+def test_the_whole_engine_with_every_option_off_is_the_paper():
+    """The engine itself (forced, options at their defaults) against the paper's solver."""
+    params = rb.WaterRocket(p0=3e5, fill=0.3).params()
+    p = {k: np.atleast_1d(float(v)) for k, v in params.items() if k in PAPER_FIELDS}
+    q = whole.validate(dict(rb.water.validate(p), **{k: v for k, v in params.items()
+                                                       if k not in PAPER_FIELDS}))
+    out = whole.solve({k: np.ravel(v) for k, v in q.items()})
+    f = rb.WaterRocket(p0=3e5, fill=0.3).fly()
+    for k, ref in (("burnout_t", f.burnout.t), ("burnout_velocity", f.burnout.velocity),
+                   ("burnout_height", f.burnout.height), ("apex_t", f.apex.t),
+                   ("apex_height", f.apex.height), ("landing_t", f.landing.t)):
+        assert out[k][0] == pytest.approx(ref, rel=1e-11), k
+
+
+# --- limits with closed forms -------------------------------------------------------------------
+
+def test_zero_drag_slanted_flight_lands_where_the_parabola_does():
+    f = rb.WaterRocket(p0=4e5, fill=0.3, launch_angle=50, rail_length=0.4).fly()
+    b = f.burnout
+    vx = b.speed * math.cos(math.radians(f.heading[-1]))
+    t_fall = (b.velocity + math.sqrt(b.velocity**2 + 2 * f.g * b.height)) / f.g
+    assert f.landing.t == pytest.approx(b.t + t_fall, rel=1e-11)
+    assert f.landing.downrange == pytest.approx(b.downrange + vx * t_fall, rel=1e-11)
+    assert f.apex.height == pytest.approx(b.height + b.velocity**2 / (2 * f.g), rel=1e-11)
+
+
+def test_drag_in_vacuum_is_zero():
+    base = rb.WaterRocket(p0=3e5, p_atm=0.0)
+    dragged = base.replace(drag_coefficient=0.8)
+    assert dragged.whole_flight
+    a, b = base.fly(), dragged.fly()
+    assert b.apex.height == pytest.approx(a.apex.height, rel=1e-10)
+    assert b.burnout.velocity == pytest.approx(a.burnout.velocity, rel=1e-10)
+
+
+def test_a_launch_tube_of_zero_length_changes_nothing():
+    r = rb.WaterRocket(**FULL)
+    no_tube = r.replace(launch_tube_area=1e-4)          # an area, but no length
+    a, b = r.fly(), no_tube.fly()
+    assert b.apex.height == a.apex.height and b.landing.t == a.landing.t
+    # a short tube's time is √(2 L_t / a): its effect vanishes like √L_t
+    gains = [r.replace(launch_tube_area=1e-4, launch_tube_length=L).fly().apex.height
+             - a.apex.height for L in (1e-6, 1e-8, 1e-10)]
+    assert gains[0] > gains[1] > gains[2] > 0
+    assert gains[0] / gains[1] == pytest.approx(10, rel=0.05)
+    assert gains[1] / gains[2] == pytest.approx(10, rel=0.05)
+
+
+def test_launch_tube_exit_speed_is_the_adiabatic_work():
+    from rocketbook.generated import real_jet
+    r = rb.WaterRocket(p0=4e5, fill=0.3, launch_tube_length=0.1, launch_tube_area=1.2e-4)
+    ref = whole_flight_solve_ivp(r, rtol=1e-13)
+    q = whole.prepare(whole._single(r))
+    M = float(q["dry_mass"][0] + r.rho * r.bottle_area * r.length * r.fill)
+    W = real_jet.tube_work(1.2e-4, 0.1, r.p0, r.p_atm, r.bottle_area, r.gamma, r.x0)
+    speed = math.sqrt(2 * (W - M * r.g * 0.1) / M)
+    assert ref["tube_exit_speed"] == pytest.approx(speed, rel=1e-10)
+    f = r.fly()
+    tube = f.phase == 0
+    assert f.speed[tube][-1] == pytest.approx(speed, rel=1e-10)
+
+
+def test_vertical_coast_with_drag_against_the_independent_reference():
+    """The model's coast is chapter 9's closed form; the reference integrates the ODE."""
+    r = rb.WaterRocket(p0=5e5, fill=0.3, drag_coefficient=0.9, dry_mass=0.1)
+    assert_close(r.fly(), whole_flight_solve_ivp(r, rtol=1e-13), rel=1e-10)
+
+
+def test_energy_bookkeeping_balances():
+    """Work of the thrust = kinetic + potential + drag + what the ejected mass carried
+    (the reference's balance, chapter 12), and the model's own work integrals agree."""
+    r = rb.WaterRocket(p0=4e5, fill=0.35, drag_coefficient=0.6, air_pulse=True,
+                       air_mass=True, launch_angle=55, rail_length=0.5,
+                       velocity_coefficient=0.95)
+    ref = whole_flight_solve_ivp(r, rtol=1e-13)
+    balance = (ref["kinetic_landing"] + ref["drag_work"] + ref["ejecta_energy"])
+    assert ref["thrust_work"] == pytest.approx(balance, rel=1e-10)
+    thrust_work = rb.sweep(r, quantity="thrust_work", fill=[r.fill])[0]
+    drag_work = rb.sweep(r, quantity="drag_work", fill=[r.fill])[0]
+    assert thrust_work == pytest.approx(ref["thrust_work"], rel=1e-9)
+    assert drag_work == pytest.approx(ref["drag_work"], rel=1e-9)
+
+
+@pytest.mark.parametrize("options", [
+    dict(air_pulse=True),
+    dict(air_pulse=True, drag_coefficient=0.5, air_mass=True),
+    dict(inertial_head=True, velocity_coefficient=0.9, drag_coefficient=0.3),
+    dict(launch_angle=40, rail_length=0.3, drag_coefficient=0.5, air_pulse=True),
+    dict(launch_angle=70, launch_tube_length=0.08, launch_tube_area=1e-4, air_mass=True,
+         inertial_head=True, drag_coefficient=0.7, air_pulse=True),
+    dict(p0=1.5e5, fill=0.6, drag_coefficient=0.5),        # the apex within the burn
+    dict(p0=6.4e5, fill=0.51, bottle_area=0.012, length=0.9, nozzle_area=2.7e-5,
+         dry_mass=0.16, drag_coefficient=0.5, air_pulse=True),      # waits on the pad
+])
+def test_cases_against_the_reference(options):
+    r = rb.WaterRocket(**options)
+    f = r.fly()
+    ref = whole_flight_solve_ivp(r, rtol=1e-13)
+    keys = [k for k in whole.REPORTED if np.isfinite(ref[k])]
+    assert f.landing is None if np.isnan(ref["landing_t"]) else f.landing is not None
+    assert_close(f, ref, rel=1e-9, keys=keys)
+    if np.isfinite(ref["liftoff_t"]):
+        assert f.liftoff.t == pytest.approx(ref["liftoff_t"], rel=1e-9, abs=1e-12)
+
+
+def test_sweep_is_fly_and_silent():
+    r = rb.WaterRocket(**FULL, launch_angle=45, rail_length=0.5)
+    angles = np.linspace(25, 80, 6)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        swept = rb.sweep(r, quantity="landing_downrange", launch_angle=angles)
+    for a, x in zip(angles, swept):
+        assert x == pytest.approx(r.replace(launch_angle=a).fly().landing.downrange,
+                                  rel=1e-12)
+
+
+def test_trajectory_reaches_the_ground_and_joins_the_coast():
+    f = rb.WaterRocket(**FULL).fly()
+    t, h, v = f.trajectory(until="ground")
+    assert t[-1] == f.landing.t and abs(h[-1]) < 1e-9 * f.apex.height
+    assert np.max(h) == pytest.approx(f.apex.height, rel=1e-4)
+    X, hc, vc = f.coast_path(np.array([f.burnout.t]))
+    assert hc[0] == pytest.approx(f.burnout.height, rel=1e-12)
+    assert vc[0] == pytest.approx(f.burnout.velocity, rel=1e-12)
+
+
+# --- the peer model --------------------------------------------------------------------------
+
+PEER = dict(p0=428164.4279063724, fill=0.5, p_atm=83426.56324745742,
+            bottle_area=0.008659014751456867, length=0.23097316004265991,
+            nozzle_area=0.0002770884720466198, dry_mass=0.15, T0=300.0, gamma=1.4,
+            rho=1000.0, g=9.81, R=8.31, molar_mass=8.31 / 287, air_mass=True,
+            air_pulse=True, drag_coefficient=0.5, air_density=0.961, launch_angle=45.0,
+            rail_length=0.5)
+
+
+def test_the_peer_models_published_case():
+    """CU Boulder ASEN 2012 (rocketbook.asen2012): its converged solution is within the
+    default-tolerance error of the published numbers; ours differs by the stand model."""
+    tight = asen2012.fly(rtol=1e-10, atol=1e-12)
+    assert tight["max_height"] == pytest.approx(asen2012.PUBLISHED["max_height"], abs=0.05)
+    assert tight["range"] == pytest.approx(asen2012.PUBLISHED["range"], abs=0.05)
+    ours = rb.WaterRocket(**PEER).fly()
+    # their stand has no normal force: they leave it at a lower angle, and fly lower
+    assert ours.apex.height > tight["max_height_above_launch"] + 1.0
+    # flown at the angle at which they leave the stand, ours agrees with theirs
+    exit_angle = tight["stand_exit_angle"]
+    alike = rb.WaterRocket(**dict(PEER, launch_angle=exit_angle)).fly()
+    assert alike.apex.height == pytest.approx(tight["max_height_above_launch"], rel=2e-3)
+    assert alike.landing.downrange == pytest.approx(tight["range_at_launch_height"], rel=2e-3)
+
+
+# --- bad options -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("options, name", [
+    (dict(drag_coefficient=-0.1), "drag_coefficient"),
+    (dict(velocity_coefficient=0.0), "velocity_coefficient"),
+    (dict(velocity_coefficient=1.2), "velocity_coefficient"),
+    (dict(launch_angle=0.0), "launch_angle"),
+    (dict(launch_angle=95.0), "launch_angle"),
+    (dict(launch_angle=45.0), "launch_angle"),                  # no rail, no tube
+    (dict(launch_tube_length=0.3), "launch_tube_length"),       # longer than the bottle
+    (dict(launch_tube_length=0.1, launch_tube_area=0.01), "launch_tube_area"),
+    (dict(frontal_area=-1.0), "frontal_area"),
+    (dict(air_density=float("nan")), "air_density"),
+    (dict(rail_length=-1.0), "rail_length"),
+    (dict(air_pulse=True, p_atm=0.0), "air_pulse"),
+    (dict(inertial_head=True, nozzle_area=0.004), "inertial_head"),
+    (dict(inertial_head=True, p0=1.2e5, fill=0.7), "inertial_head"),
+    (dict(air_pulse=2), "air_pulse"),
+    (dict(molar_mass=0.0), "molar_mass"),
+])
+def test_bad_options_name_the_option(options, name):
+    with pytest.raises(ValueError, match=rf"\b{name}\b"):
+        rb.WaterRocket(**options)
+
+
+def test_bad_options_in_a_sweep_name_the_option():
+    with pytest.raises(ValueError, match=r"\bvelocity_coefficient\b"):
+        rb.sweep(rb.WaterRocket(), velocity_coefficient=[0.9, 1.5])
