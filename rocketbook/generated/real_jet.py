@@ -126,10 +126,10 @@ def tube_work(A_t, L_t, P_0, P_A, S_1, gamma, x_0):
 
     .. math::
 
-        W_t = - A_{t} L_{t} P_{A} - \frac{P_{0} S_{1} x_{0} \left(- \frac{A_{t} L_{t}}{S_{1} x_{0}} + 1\right)^{\gamma}}{\gamma - 1} + \frac{P_{0} \left(- A_{t} L_{t} + S_{1} x_{0}\right)}{\gamma - 1}
+        W_t = - A_{t} L_{t} P_{A} - \frac{P_{0} \left(- A_{t} L_{t} + S_{1} x_{0}\right) \operatorname{expm}_{1}{\left(\left(\gamma - 1\right) \operatorname{log1p}{\left(- \frac{A_{t} L_{t}}{S_{1} x_{0}} \right)} \right)}}{\gamma - 1}
 
     Arguments (SI units): A_t, L_t, P_0, P_A, S_1, gamma, x_0.
     """
     _c0 = A_t*L_t
-    _c1 = (gamma - 1)**(-1.0)
-    return -P_0*S_1*_c1*x_0*(1 - _c0/(S_1*x_0))**gamma + P_0*_c1*(S_1*x_0 - _c0) - P_A*_c0
+    _c1 = gamma - 1
+    return -P_0*(S_1*x_0 - _c0)*numpy.expm1(_c1*numpy.log1p(-_c0/(S_1*x_0)))/_c1 - P_A*_c0

@@ -68,14 +68,12 @@ EXPRESSIONS = {
     'tube_work': (
         "Add(Mul(Integer(-1), Symbol('A_t', positive=True), Symbol('L_t', positive=True), "
         "Symbol('P_A', nonnegative=True)), Mul(Integer(-1), Symbol('P_0', positive=True), "
-        "Symbol('S_1', positive=True), Symbol('x_0', positive=True), Pow(Add(Symbol('gamma', "
-        "positive=True), Integer(-1)), Integer(-1)), Pow(Add(Mul(Integer(-1), Symbol('A_t', "
-        "positive=True), Symbol('L_t', positive=True), Pow(Symbol('S_1', positive=True), "
-        "Integer(-1)), Pow(Symbol('x_0', positive=True), Integer(-1))), Integer(1)), "
-        "Symbol('gamma', positive=True))), Mul(Symbol('P_0', positive=True), "
         "Pow(Add(Symbol('gamma', positive=True), Integer(-1)), Integer(-1)), Add(Mul(Integer(-1),"
         " Symbol('A_t', positive=True), Symbol('L_t', positive=True)), Mul(Symbol('S_1', "
-        "positive=True), Symbol('x_0', positive=True)))))"
+        "positive=True), Symbol('x_0', positive=True))), expm1(Mul(Add(Symbol('gamma', "
+        "positive=True), Integer(-1)), log1p(Mul(Integer(-1), Symbol('A_t', positive=True), "
+        "Symbol('L_t', positive=True), Pow(Symbol('S_1', positive=True), Integer(-1)), "
+        "Pow(Symbol('x_0', positive=True), Integer(-1))))))))"
     ),
 }
 
