@@ -787,6 +787,105 @@ def _coast(r, yb, m, level, grid, describe):
     return segs
 
 
+def _heading_quadrature(r, yb, m, lo, hi, level, grid):
+    """Time, downrange, height and drag work gained over headings from ``hi`` down to
+    ``lo`` (rows,) of slanted coasts that left burnout in state ``yb``: the hodograph
+    u(θ) of chapter 9 in closed form, and
+
+        dt = u dθ'/(g cos²θ),  dX = u dt,  dh = u tanθ dt,  dW = k (u/cosθ)³ dt
+
+    (θ' = -θ, as the heading only falls), by Gauss-Legendre quadrature on panels graded
+    towards θ = ±90°, where the integrands have their singular points."""
+    dr = _gen()[3]
+    g, k = r["g"], r["k"]
+    u0 = yb[:, V_] * np.cos(yb[:, TH])
+    with np.errstate(divide="ignore", over="ignore"):
+        vt = np.where(k > 0, np.sqrt(m * g / np.where(k > 0, k, 1.0)), 1e100)
+    vt = np.minimum(vt, 1e100)
+    span = hi - lo
+    th_b = yb[:, TH]
+    # u has a branch point above the burnout heading, where 1/u² of the hodograph would
+    # reach 0: F(θ*) = F(θ_b) + v_t²/(2u0²), some v_t²/(2 u0² sec³θ_b) beyond θ_b when the
+    # drag is strong (F' = sec³ grows, so that is an upper bound: halved to be safe)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        branch = 0.5 * vt**2 * np.cos(th_b)**3 / (2 * u0**2) + (th_b - hi)
+        near = np.minimum(np.pi / 2 - hi, branch)
+        left = np.where(span > 0, (lo + np.pi / 2) / span, np.inf)
+        right = np.where(span > 0, near / span, np.inf)
+    left, right = np.nan_to_num(left, nan=np.inf), np.nan_to_num(right, nan=np.inf)
+    edges = refine(graded_edges(left, right, pieces=2), level)
+    sig, half = nodes(edges, grid)
+    theta = lo[:, None, None] + (span / 2)[:, None, None] * (sig + 1)
+    u = dr.horizontal_speed(g[:, None, None], theta, yb[:, TH][:, None, None],
+                            u0[:, None, None], vt[:, None, None])
+    c = np.cos(theta)
+    dt = u / (g[:, None, None] * c**2) * (span / 2)[:, None, None]
+    G = np.stack([dt, u * dt, u * np.tan(theta) * dt,
+                  k[:, None, None] * (u / c)**3 * dt], axis=-1)
+    w = np.einsum("rpnk,n->rk", G * half[..., None, None], grid.weights)
+    return w                                  # (rows, 4): Δt, ΔX, Δh (>0 up), ΔW
+
+
+def _slanted_coast(r, yb, m, level, grid, iterations=12):
+    """Apex and landing (rows, 8) of slanted coasts: the heading θ falls monotonically
+    (V θ' = -g cos θ), so it is the coast's natural variable; the apex is θ = 0, the
+    landing the heading where the height is back at 0, found by Newton's method on h(θ)
+    (dh/dθ = -u² tanθ/(g cos²θ), in closed form)."""
+    dr = _gen()[3]
+    rows = len(m)
+    g, k = r["g"], r["k"]
+    th_b = yb[:, TH]
+    zero = np.zeros(rows)
+
+    up = np.where((th_b > 0)[:, None], _heading_quadrature(r, yb, m, np.minimum(zero, th_b),
+                                               np.maximum(th_b, zero), level, grid), 0.0)
+    rising = th_b > 0
+    apex = np.full((rows, K_STATE), np.nan)
+    apex[:, T_] = yb[:, T_] + np.where(rising, up[:, 0], 0.0)
+    apex[:, X_] = yb[:, X_] + np.where(rising, up[:, 1], 0.0)
+    apex[:, H_] = yb[:, H_] + np.where(rising, up[:, 2], 0.0)
+    apex[:, WD] = yb[:, WD] + np.where(rising, up[:, 3], 0.0)
+    u0 = yb[:, V_] * np.cos(th_b)
+    with np.errstate(divide="ignore", over="ignore"):
+        vt = np.minimum(np.where(k > 0, np.sqrt(m * g / np.where(k > 0, k, 1.0)), 1e100),
+                        1e100)
+    apex[:, TH] = 0.0
+    apex[:, V_] = dr.horizontal_speed(g, zero, th_b, u0, vt)
+    apex[:, S_] = np.nan
+    # the descent: from the top of the coast (the apex, or burnout if already falling)
+    top = np.minimum(th_b, 0.0)
+    h_top = np.where(rising, apex[:, H_], yb[:, H_])
+    lands = h_top > 0
+    # a first guess without drag: the parabola's landing heading, then Newton's method
+    vz_top = np.where(rising, 0.0, yb[:, V_] * np.sin(th_b))
+    u_top = np.where(rising, apex[:, V_], u0)
+    th = -np.arctan(np.sqrt(vz_top**2 + 2 * g * np.maximum(h_top, 0)) / u_top)
+    th = np.where(lands, np.minimum(th, top - 1e-12), top)
+    base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
+    for _ in range(iterations):
+        dq = _heading_quadrature(r, yb, m, th, top, level, grid)
+        h = h_top + dq[:, 2]
+        u = dr.horizontal_speed(g, th, th_b, u0, vt)
+        slope = -u**2 * np.tan(th) / (g * np.cos(th)**2)     # dh/dθ (> 0 going down)
+        step = np.where(lands, -h / slope, 0.0)
+        th_new = np.clip(th + step, -np.pi / 2 + 1e-9, top)
+        if np.all(np.abs(th_new - th) <= 1e-15 * np.pi):
+            th = th_new
+            break
+        th = th_new
+    dq = _heading_quadrature(r, yb, m, th, top, level, grid)
+    land = np.full((rows, K_STATE), np.nan)
+    land[:, T_] = base[:, 0] + dq[:, 0]
+    land[:, X_] = base[:, 1] + dq[:, 1]
+    land[:, H_] = base[:, 2] + dq[:, 2]
+    land[:, WD] = base[:, 3] + dq[:, 3]
+    u = dr.horizontal_speed(g, th, th_b, u0, vt)
+    land[:, TH] = th
+    land[:, V_] = u / np.cos(th)
+    land[~lands] = np.nan
+    return apex, land
+
+
 def _coast_events(segs, apex_needed):
     """Apex (vz falls through 0) and landing (h falls through 0 after the apex) in the
     coast segments: (rows, 6) states in the coast's layout (t, vx, vz, X, h, W_D)."""
@@ -909,7 +1008,14 @@ def _fly(q, level, grid, describe, keep=False):
         l_[:, WD] = y[w, WD] + work
         l_[:, H_] = np.where(H > 0, 0.0, np.nan)
         apex[w], land[w] = a_, l_
-    general = lifted & ~closed
+    # slanted coasts by quadrature over the heading (chapter 9's hodograph); vertical ones
+    # that start falling, and the sampled path of a single flight, by collocation in time
+    slanted = lifted & ~closed & ~q["vertical"]
+    if slanted.any():
+        w = np.flatnonzero(slanted)
+        a_, l_ = _slanted_coast(_rows(q, w), y[w], m[w], level, grid)
+        apex[w], land[w] = a_, l_
+    general = lifted & ~closed & (q["vertical"] | keep)
     coast_segs = []
     if general.any():
         w = np.flatnonzero(general)
@@ -917,6 +1023,7 @@ def _fly(q, level, grid, describe, keep=False):
         coast_segs = _coast(r, y[w], m[w], level, grid, describe)
         need_apex = vz_b[w] > 0
         ca, cl = _coast_events(coast_segs, need_apex)
+        fill = q["vertical"][w]            # slanted rows keep their quadrature events
         for cart, out in ((ca, apex), (cl, land)):
             full = np.full((len(w), K_STATE), np.nan)
             full[:, T_], full[:, X_], full[:, H_], full[:, WD] = (cart[:, 0], cart[:, 3],
@@ -924,7 +1031,7 @@ def _fly(q, level, grid, describe, keep=False):
             speed = np.hypot(cart[:, 1], cart[:, 2])
             full[:, V_] = speed
             full[:, TH] = np.arctan2(cart[:, 2], cart[:, 1])
-            out[w] = full
+            out[w[fill]] = full[fill]
         for seg in coast_segs:
             seg["rows"] = w
     # the apex within the powered flight: the vertical velocity falls through zero there
