@@ -499,11 +499,16 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     dependent = phase.depends_on_speed(r)
     sgn = (np.ones(rows) if sign is None else sign)[:, None, None]
 
-    upright = bool(r["vertical"].all())      # no heading to follow: only V is unknown
+    # no row turns (vertical, on the rail or on the pad): the heading is each row's start
+    # heading throughout, and only V is unknown
+    upright = not bool((free3 & ~pad3).any())
+    th_held = y0[:, TH][:, None, None]
+    sin_held = np.where(vertical, 1.0, np.sin(th_held))
+    cos_held = np.where(vertical, 0.0, np.cos(th_held))
 
     def kinematics(V, th):
         if upright:
-            return 1.0, 0.0
+            return sin_held, cos_held
         sin = np.where(vertical, 1.0, np.sin(th))
         cos = np.where(vertical, 0.0, np.cos(th))
         return sin, cos
@@ -532,8 +537,8 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     cols = [V_] if upright else [V_, TH]
     Y, _, end = picard(derivative, y0[:, cols], half, grid, floor[:, :len(cols)], describe)
     V = Y[..., 0]
-    th = np.broadcast_to(r["theta0"][:, None, None], V.shape) if upright else Y[..., 1]
-    end = end if not upright else np.stack([end[:, 0], r["theta0"]], axis=1)
+    th = np.broadcast_to(th_held, V.shape) if upright else Y[..., 1]
+    end = end if not upright else np.stack([end[:, 0], y0[:, TH]], axis=1)
     if dependent:
         t_sig, thrust, _, extra = phase.rates(r, a, b, sig, V=V, pad=pad, sign=sgn)
     sin, cos = kinematics(V, th)
