@@ -5,9 +5,10 @@ import numpy as np
 
 QUANTITIES = ("apex_height", "apex_t", "burnout_t", "burnout_velocity", "burnout_height",
               "error_estimate")
-WHOLE = tuple(f"{e}_{k}" for e in ("tube_exit", "water_out", "burnout", "apex", "landing")
+WHOLE = tuple(f"{e}_{k}" for e in ("tube_exit", "rail_exit", "water_out", "burnout", "apex",
+                                    "landing")
               for k in ("t", "height", "velocity", "speed", "downrange")) + (
-    "liftoff_t", "rail_exit_t", "thrust_work", "drag_work", "powered_drag_work")
+    "liftoff_t", "thrust_work", "drag_work", "powered_drag_work")
 """Further quantities of a rocket with the whole flight's options (``rocketbook.whole``)."""
 
 

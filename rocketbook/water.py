@@ -292,9 +292,15 @@ def _phase(q, idx, a, b, pad):
             speed = plain if speed is None else np.where(finite, speed, plain)
         return speed, (None if pad else _accel(q, idx, xs))
 
-    # relative distances of the singular points beyond each end, in the base variable
-    xe, xp = q["x_e"][idx], q["x_pole"][idx]
-    uw = q["use_w"][idx]
+    left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx], q["use_w"][idx])
+    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight")
+
+
+def singular_distances(a, b, xe, xp, uw):
+    """How far beyond each end of the water phase from x = a to b (rows,) the integrands'
+    nearest singular points lie, in units of the phase's span in its base variable (x, or
+    w where ``uw``): x = 0 on the left, on the right the pole of 1/M at ``xp`` and the jet's
+    stop at ``xe``.  ``inf`` where there is none, or the phase is empty."""
     with np.errstate(divide="ignore", invalid="ignore"):
         span_x = b - a
         left_x = a / span_x                                         # x = 0
@@ -310,8 +316,7 @@ def _phase(q, idx, a, b, pad):
     right = np.where(uw, right_w, right_x)
     empty = ~(b > a)
     left, right = np.where(empty, np.inf, left), np.where(empty, np.inf, right)
-    return Phase(base, state, pad, np.nan_to_num(left, nan=np.inf),
-                 np.nan_to_num(right, nan=np.inf), tag="pad" if pad else "flight")
+    return np.nan_to_num(left, nan=np.inf), np.nan_to_num(right, nan=np.inf)
 
 
 def _phases(q, idx):

@@ -86,8 +86,7 @@ K_STATE = 8
 
 
 def _gen():
-    from .generated import (air_pulse, drag, gas_jet, real_jet, water_flight,  # noqa: F401
-                            water_jet)
+    from .generated import air_pulse, drag, gas_jet, real_jet, water_jet
     return water_jet, air_pulse, gas_jet, drag, real_jet
 
 
@@ -259,23 +258,9 @@ class WaterPhase:
         """Panels graded towards x = 0 (left) and the pole of 1/M beyond the end of the
         water (right), measured in the phase's own variable (x, or w) as in
         ``rocketbook.water``."""
-        uw = r["use_w"]
+        from .water import singular_distances
         xp = r["length"] + r["dry_total"] / (r["rho"] * r["bottle_area"])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            span_x = b - a
-            left_x, right_x = a / span_x, (xp - b) / span_x
-            xe = np.where(uw, r["x_e"], 0.0)
-            wa, wb = np.sqrt(np.where(uw, xe - a, 0.0)), np.sqrt(np.maximum(xe - b, 0.0))
-            span_w = wa - wb
-            left_w = (np.sqrt(xe) - wa) / span_w
-            pole_w = np.where(xp < xe, wb - np.sqrt(np.maximum(xe - xp, 0.0)),
-                              np.sqrt(wb**2 + np.maximum(xp - xe, 0.0)))
-            right_w = pole_w / span_w
-        left = np.where(uw, left_w, left_x)
-        right = np.where(uw, right_w, right_x)
-        empty = ~(b > a)
-        left = np.where(empty, np.inf, np.nan_to_num(left, nan=np.inf))
-        right = np.where(empty, np.inf, np.nan_to_num(right, nan=np.inf))
+        left, right = singular_distances(a, b, r["x_e"], xp, r["use_w"])
         return refine(graded_edges(left, right, pieces=2), level)
 
     def rates(self, r, a, b, sig, V=None, pad=None, sign=1.0):
@@ -598,7 +583,8 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
     """A powered phase from q = a to b: a wait on the pad if the rocket has not lifted off
     and its net force is not upward, then the flight, held on the rail until the path length
     reaches the rail's, then free.  Returns the end state, which rows are off the pad, the
-    segments, and the times of lift-off and of leaving the rail in this phase (NaN: not)."""
+    segments, the time of lift-off and the state on leaving the rail in this phase (NaN:
+    not in this phase)."""
     rows = len(a)
     segs = []
     # lift-off: the first q where the net force at rest is positive
@@ -644,7 +630,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
                      sign=np.where(y[:, V_] < 0, -1.0, 1.0))
     seg["sub"] = np.arange(rows)
     segs.append(seg)
-    exit_t = np.full(rows, np.nan)
+    exit_state = np.full((rows, K_STATE), np.nan)
     exits = ~free & ~stay & ~r["vertical"] & (y[:, S_] > r["rail"])
     if exits.any():
         sig = _root_rows(exits, seg, seg["Y"][..., S_], seg["start"][:, S_],
@@ -654,7 +640,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         seg["valid_to"] = sig
         y_r = _interval_state(seg, sig)
         q_r = np.where(exits, _from_sigma(phase, r, q_lift, b, sig), b)
-        exit_t = np.where(exits, y_r[:, T_], np.nan)
+        exit_state = np.where(exits[:, None], y_r, np.nan)
         y_start = np.where(exits[:, None], y_r, y)
         y, seg2 = _motion_rows(exits, phase, r, q_r, b, y_start, stay, exits | free, level,
                                grid, describe)
@@ -678,7 +664,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, seg["free"], level,
                                grid, describe, sign=np.where(turns, -1.0, seg["sign"]))
         segs.append(seg3)
-    return y, lifted, segs, lift_t, exit_t
+    return y, lifted, segs, lift_t, exit_state
 
 
 def _from_sigma(phase, r, a, b, sigma):
@@ -966,8 +952,8 @@ def _fly(q, level, grid, describe, keep=False):
     lift_t = np.where(tube, 0.0, np.nan)
     # 2. the water
     water = WaterPhase(q)
-    y, lifted, s, lt, rail_t = _powered(water, q, q["x0"], q["x_end"], y, lifted, level,
-                                        grid, describe)
+    y, lifted, s, lt, rail = _powered(water, q, q["x0"], q["x_end"], y, lifted, level,
+                                      grid, describe)
     for seg in s:
         seg["rows"] = seg["sub"]
     segs += s
@@ -986,7 +972,7 @@ def _fly(q, level, grid, describe, keep=False):
                 seg["rows"] = w[seg["sub"]]
             segs += s
             lift_t[w] = np.where(np.isnan(lift_t[w]), lt, lift_t[w])
-            rail_t[w] = np.where(np.isnan(rail_t[w]), rt, rail_t[w])
+            rail[w] = np.where(np.isnan(rail[w]), rt, rail[w])
         y[w], lifted[w] = yp, lp
     ev["burnout"] = y.copy()
     # 4. the coast
@@ -1072,14 +1058,17 @@ def _fly(q, level, grid, describe, keep=False):
         land[never] = np.nan
     ev["apex"], ev["landing"] = apex, land
     out = {}
-    for name in ("tube_exit", "water_out", "burnout", "apex", "landing"):
+    # a rail no longer than the tube ends where the tube does
+    at_tube = q["tube"] & ~q["vertical"] & (q["rail"] <= q["launch_tube_length"])
+    rail = np.where(at_tube[:, None], ev["tube_exit"], rail)
+    ev["rail_exit"] = rail
+    for name in ("tube_exit", "rail_exit", "water_out", "burnout", "apex", "landing"):
         st = ev[name]
         sin = np.where(q["vertical"], 1.0, np.sin(st[:, TH]))
         for key, val in _event(st, sin).items():
             out[f"{name}_{key}"] = val
     out["apex_velocity"] = np.where(np.isfinite(out["apex_t"]), 0.0, np.nan)
     out["liftoff_t"] = np.where(lifted, lift_t, np.nan)
-    out["rail_exit_t"] = rail_t
     out["lifts"] = lifted
     out["thrust_work"] = ev["burnout"][:, WT]
     out["drag_work"] = land[:, WD]
@@ -1287,15 +1276,13 @@ def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
         notes.append("the rocket reached its apex before the thrust ended")
     if not np.isfinite(sol["landing_t"][0]) and lifts:
         notes.append("the apex is not above the launch height: no landing is reported")
-    rail_t = float(sol["rail_exit_t"][0])
-    rail = None
-    if np.isfinite(rail_t):
-        i = int(np.argmin(np.abs(arrays["t"] - rail_t)))
-        rail = Event(rail_t, float(arrays["height"][i]), float(arrays["velocity"][i]),
-                     float(arrays["downrange"][i]), float(arrays["speed"][i]))
+    rail = event("rail_exit", required=False)
     est = float(sol["error_estimate"][0])
-    method = (f"collocation over the natural variable of each phase ({NODES if tolerance is None or tolerance < LOOSE else 10} nodes per "
-              f"panel), coast {'in closed form' if q['vertical'][0] else 'by collocation in time'}")
+    n = NODES if tolerance is None or tolerance < LOOSE else 10
+    coast_how = ("in closed form" if q["vertical"][0] else
+                 "by quadrature over the heading")
+    method = (f"collocation over the natural variable of each phase ({n} nodes per "
+              f"panel), the coast {coast_how}")
     if np.isfinite(est):
         method += f", estimated relative error {est:.1e}"
     coast = _coast_path(q, sol)

@@ -162,6 +162,15 @@ def test_cases_against_the_reference(options):
     assert_close(f, ref, rel=1e-9, keys=keys)
     if np.isfinite(ref["liftoff_t"]):
         assert f.liftoff.t == pytest.approx(ref["liftoff_t"], rel=1e-9, abs=1e-12)
+    for name in ("rail_exit", "tube_exit"):
+        event = getattr(f, name)
+        # the reference reports a rail exit for vertical rockets too; the model does not
+        assert (event is None) == (np.isnan(ref[f"{name}_t"]) or r.launch_angle == 90
+                                   and name == "rail_exit")
+        if event is not None:
+            sc = scales(f)
+            for k in ("t", "height", "velocity", "speed", "downrange"):
+                assert abs(getattr(event, k) - ref[f"{name}_{k}"]) <= 1e-9 * sc[k], k
 
 
 def test_sweep_is_fly_and_silent():
