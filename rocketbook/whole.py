@@ -528,7 +528,8 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
         t_sig, thrust, _, extra = phase.rates(r, a, b, sig, V=V, pad=pad, sign=sgn)
     sin, cos = kinematics(V, th)
     sin, cos = np.broadcast_to(sin, V.shape), np.broadcast_to(cos, V.shape)
-    passive = np.stack([t_sig, V * cos * t_sig, V * sin * t_sig, np.abs(V) * t_sig,
+    # S is the distance along the heading (signed: a rocket may slide back down its rail)
+    passive = np.stack([t_sig, V * cos * t_sig, V * sin * t_sig, V * t_sig,
                         thrust * V * t_sig, sgn * k * V**3 * t_sig], axis=-1)
     cols = [T_, X_, H_, S_, WT, WD]
     Pn, _, pend = accumulate(passive, y0[:, cols], half, grid)
@@ -630,6 +631,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
                      sign=np.where(y[:, V_] < 0, -1.0, 1.0))
     seg["sub"] = np.arange(rows)
     segs.append(seg)
+    main = seg
     exit_state = np.full((rows, K_STATE), np.nan)
     exits = ~free & ~stay & ~r["vertical"] & (y[:, S_] > r["rail"])
     if exits.any():
@@ -645,24 +647,23 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         y, seg2 = _motion_rows(exits, phase, r, q_r, b, y_start, stay, exits | free, level,
                                grid, describe)
         segs.append(seg2)
-    # a vertical rocket whose speed turns from up to down while the thrust lasts (the apex
-    # in the burn): the drag turns round with it, so the sub-phase is split at V = 0
-    seg = segs[-1]
-    turns = r["vertical"] & ~stay & (r["k"] > 0) & (y0[:, V_] >= 0) & (y[:, V_] < 0)
+    # a rocket on a held heading (vertical, or still on its rail) whose speed turns from up
+    # to down while the thrust lasts: the drag turns round with it, so the sub-phase is
+    # split at V = 0 (for a vertical rocket, the apex within the burn)
+    held = r["vertical"] | (~free & ~exits)
+    turns = held & ~stay & (r["k"] > 0) & (main["start"][:, V_] >= 0) & (y[:, V_] < 0)
     if turns.any():
-        if len(seg["sub"]) != rows:
-            raise AssertionError("a vertical rocket cannot have left a rail")
-        sig = _root_rows(turns, seg, seg["Y"][..., V_], seg["start"][:, V_],
-                         seg["end"][:, V_], 0.0, rising=False)
+        sig = _root_rows(turns, main, main["Y"][..., V_], main["start"][:, V_],
+                         main["end"][:, V_], 0.0, rising=False)
         turns &= np.isfinite(sig)
         sig = np.where(turns, sig, 1.0)
-        seg["valid_to"] = sig
-        y_t = _interval_state(seg, sig)
+        main["valid_to"] = np.where(turns, sig, main.get("valid_to", 1.0))
+        y_t = _interval_state(main, sig)
         y_t[:, V_] = np.where(turns, 0.0, y_t[:, V_])
-        q_t = np.where(turns, _from_sigma(phase, r, seg["a"], b, sig), b)
+        q_t = np.where(turns, _from_sigma(phase, r, main["a"], b, sig), b)
         y_start = np.where(turns[:, None], y_t, y)
-        y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, seg["free"], level,
-                               grid, describe, sign=np.where(turns, -1.0, seg["sign"]))
+        y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, main["free"], level,
+                               grid, describe, sign=np.where(turns, -1.0, main["sign"]))
         segs.append(seg3)
     return y, lifted, segs, lift_t, exit_state
 
@@ -817,7 +818,7 @@ def _heading_quadrature(r, yb, m, lo, hi, level, grid):
     return w                                  # (rows, 4): Δt, ΔX, Δh (>0 up), ΔW
 
 
-def _slanted_coast(r, yb, m, level, grid, iterations=12):
+def _slanted_coast(r, yb, m, level, grid, iterations=30):
     """Apex and landing (rows, 8) of slanted coasts: the heading θ falls monotonically
     (V θ' = -g cos θ), so it is the coast's natural variable; the apex is θ = 0, the
     landing the heading where the height is back at 0, found by Newton's method on h(θ)
@@ -847,23 +848,42 @@ def _slanted_coast(r, yb, m, level, grid, iterations=12):
     top = np.minimum(th_b, 0.0)
     h_top = np.where(rising, apex[:, H_], yb[:, H_])
     lands = h_top > 0
-    # a first guess without drag: the parabola's landing heading, then Newton's method
+    # a first guess without drag: the parabola's landing heading; then a bracket
+    # [lo, hi] with h(lo) < 0 < h(hi) (h falls without bound towards -90°), and Newton's
+    # method kept inside it, bisecting where a step would leave it
     vz_top = np.where(rising, 0.0, yb[:, V_] * np.sin(th_b))
     u_top = np.where(rising, apex[:, V_], u0)
     th = -np.arctan(np.sqrt(vz_top**2 + 2 * g * np.maximum(h_top, 0)) / u_top)
     th = np.where(lands, np.minimum(th, top - 1e-12), top)
     base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
+
+    def height(th):
+        return h_top + _heading_quadrature(r, yb, m, th, top, level, grid)[:, 2]
+
+    hi, lo = top.copy(), np.full(rows, np.nan)
+    h = height(th)
+    for _ in range(60):                       # find a heading below the ground
+        below = lands & (h < 0)
+        lo = np.where(below & np.isnan(lo), th, lo)
+        hi = np.where(lands & (h >= 0), np.minimum(hi, np.where(h >= 0, th, hi)), hi)
+        need = lands & np.isnan(lo)
+        if not need.any():
+            break
+        th = np.where(need, -np.pi / 2 + (th + np.pi / 2) / 4, th)
+        h = np.where(need, height(th), h)
+    lo = np.where(lands, lo, top)
     for _ in range(iterations):
-        dq = _heading_quadrature(r, yb, m, th, top, level, grid)
-        h = h_top + dq[:, 2]
         u = dr.horizontal_speed(g, th, th_b, u0, vt)
         slope = -u**2 * np.tan(th) / (g * np.cos(th)**2)     # dh/dθ (> 0 going down)
-        step = np.where(lands, -h / slope, 0.0)
-        th_new = np.clip(th + step, -np.pi / 2 + 1e-9, top)
-        if np.all(np.abs(th_new - th) <= 1e-15 * np.pi):
-            th = th_new
-            break
-        th = th_new
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(lands, th - h / slope, th)
+        if np.all(np.abs(step - th) <= 1e-15 * np.abs(th)):
+            break                                # h is zero to rounding at th
+        inside = (step >= lo) & (step <= hi) & np.isfinite(step)
+        th = np.where(lands, np.where(inside, step, 0.5 * (lo + hi)), th)
+        h = height(th)
+        lo = np.where(lands & (h < 0), th, lo)
+        hi = np.where(lands & (h >= 0), th, hi)
     dq = _heading_quadrature(r, yb, m, th, top, level, grid)
     land = np.full((rows, K_STATE), np.nan)
     land[:, T_] = base[:, 0] + dq[:, 0]
