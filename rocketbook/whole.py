@@ -651,10 +651,16 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
     # to down while the thrust lasts: the drag turns round with it, so the sub-phase is
     # split at V = 0 (for a vertical rocket, the apex within the burn)
     held = r["vertical"] | (~free & ~exits)
-    turns = held & ~stay & (r["k"] > 0) & (main["start"][:, V_] >= 0) & (y[:, V_] < 0)
+    s0 = main["sign"]
+    turns = held & ~stay & (r["k"] > 0) & (s0 * y[:, V_] < 0)
     if turns.any():
-        sig = _root_rows(turns, main, main["Y"][..., V_], main["start"][:, V_],
-                         main["end"][:, V_], 0.0, rising=False)
+        # up to down (the apex in the burn), or down to up (a sinking rocket caught by a
+        # rising thrust, the air pulse's)
+        sig = np.fmin(
+            _root_rows(turns & (s0 > 0), main, main["Y"][..., V_], main["start"][:, V_],
+                       main["end"][:, V_], 0.0, rising=False),
+            _root_rows(turns & (s0 < 0), main, main["Y"][..., V_], main["start"][:, V_],
+                       main["end"][:, V_], 0.0, rising=True))
         turns &= np.isfinite(sig)
         sig = np.where(turns, sig, 1.0)
         main["valid_to"] = np.where(turns, sig, main.get("valid_to", 1.0))
@@ -663,7 +669,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         q_t = np.where(turns, _from_sigma(phase, r, main["a"], b, sig), b)
         y_start = np.where(turns[:, None], y_t, y)
         y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, main["free"], level,
-                               grid, describe, sign=np.where(turns, -1.0, main["sign"]))
+                               grid, describe, sign=np.where(turns, -s0, s0))
         segs.append(seg3)
     return y, lifted, segs, lift_t, exit_state
 
@@ -829,9 +835,9 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
     th_b = yb[:, TH]
     zero = np.zeros(rows)
 
-    up = np.where((th_b > 0)[:, None], _heading_quadrature(r, yb, m, np.minimum(zero, th_b),
-                                               np.maximum(th_b, zero), level, grid), 0.0)
     rising = th_b > 0
+    # (an empty span for a coast that starts falling: above θ_b the hodograph is no path)
+    up = _heading_quadrature(r, yb, m, np.where(rising, zero, th_b), th_b, level, grid)
     apex = np.full((rows, K_STATE), np.nan)
     apex[:, T_] = yb[:, T_] + np.where(rising, up[:, 0], 0.0)
     apex[:, X_] = yb[:, X_] + np.where(rising, up[:, 1], 0.0)
@@ -1017,7 +1023,7 @@ def _fly(q, level, grid, describe, keep=False):
         l_ = a_.copy()
         l_[:, T_], l_[:, H_], l_[:, V_] = a_[:, T_] + t_down, 0.0, -wl
         l_[:, WD] = y[w, WD] + work
-        l_[:, H_] = np.where(H > 0, 0.0, np.nan)
+        l_[H <= 0] = np.nan                  # the coast never gets above the launch height
         apex[w], land[w] = a_, l_
     # slanted coasts by quadrature over the heading (chapter 9's hodograph); vertical ones
     # that start falling, and the sampled path of a single flight, by collocation in time
@@ -1045,30 +1051,35 @@ def _fly(q, level, grid, describe, keep=False):
             out[w[fill]] = full[fill]
         for seg in coast_segs:
             seg["rows"] = w
-    # the apex within the powered flight: the vertical velocity falls through zero there
-    inside = lifted & ~(vz_b > 0)
-    if inside.any():
-        found = np.zeros(rows, bool)
-        for seg in segs:
-            rws = seg["rows"]
-            sel = inside[rws] & ~found[rws]
-            if not sel.any() or seg["phase"] == "tube":
-                continue
-            Yv = seg["Y"]
-            vz = Yv[..., V_] * np.where(q["vertical"][rws][:, None, None], 1.0,
-                                        np.sin(Yv[..., TH]))
-            vz0 = seg["start"][:, V_] * _sin(_rows(q, rws), seg["start"])
-            vz1 = seg["end"][:, V_] * _sin(_rows(q, rws), seg["end"])
-            sig = _root_rows(sel, seg, vz, vz0, vz1, 0.0, rising=False)
-            if "valid_to" in seg:
-                # the turn of a vertical rocket is the end of the segment's valid part
-                sig = np.where(sig <= seg["valid_to"] + 1e-9,
-                               np.minimum(sig, seg["valid_to"]), np.nan)
-            hit = np.isfinite(sig)
-            if hit.any():
-                st = _interval_state(seg, sig)
-                apex[rws[hit]] = st[hit]
-                found[rws[hit]] = True
+    # an apex within the powered flight: the vertical velocity falls through zero there
+    # (the rocket may then sink and be lifted again, by the air pulse: the apex is the
+    # higher of that one and the coast's)
+    found = np.zeros(rows, bool)
+    powered_apex = np.full((rows, K_STATE), np.nan)
+    for seg in segs:
+        rws = seg["rows"]
+        if seg["phase"] == "tube":
+            continue
+        Yv = seg["Y"]
+        vz = Yv[..., V_] * np.where(q["vertical"][rws][:, None, None], 1.0,
+                                    np.sin(Yv[..., TH]))
+        vz1 = seg["end"][:, V_] * _sin(_rows(q, rws), seg["end"])
+        sel = lifted[rws] & ~found[rws] & ((vz < 0).any(axis=(1, 2)) | (vz1 < 0))
+        if not sel.any():
+            continue
+        vz0 = seg["start"][:, V_] * _sin(_rows(q, rws), seg["start"])
+        sig = _root_rows(sel, seg, vz, vz0, vz1, 0.0, rising=False)
+        if "valid_to" in seg:
+            # a turn of the speed ends the segment's valid part
+            sig = np.where(sig <= seg["valid_to"] + 1e-9,
+                           np.minimum(sig, seg["valid_to"]), np.nan)
+        hit = np.isfinite(sig)
+        if hit.any():
+            st = _interval_state(seg, sig)
+            powered_apex[rws[hit]] = st[hit]
+            found[rws[hit]] = True
+    higher = found & ~(apex[:, H_] >= powered_apex[:, H_])
+    apex[higher] = powered_apex[higher]
     # rockets that never leave the pad: everything stays at the start
     never = ~lifted
     if never.any():
