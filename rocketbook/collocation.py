@@ -99,6 +99,8 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
     Y = np.empty((rows, panels, grid.n, k))
     starts = np.empty((rows, panels, k))
     y = y0
+    settle = np.errstate(all="ignore")        # a row that does not settle becomes NaN
+    settle.__enter__()
     for p in range(panels):
         h = half[:, p:p + 1]
         Yp = np.broadcast_to(y[:, None, None, :], (rows, 1, grid.n, k))
@@ -119,6 +121,7 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
         Y[:, p] = Yp[:, 0]
         starts[:, p] = y
         y = end
+    settle.__exit__(None, None, None)
     return Y, starts, y
 
 

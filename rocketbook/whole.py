@@ -754,7 +754,7 @@ def _coast(r, yb, m, level, grid, describe):
     speed0 = np.maximum(np.hypot(vx, vz), np.sqrt(g * m / np.maximum(k, 1e-300)))
     speed0 = np.minimum(speed0, np.hypot(vx, vz) + g * span)
     stiff = float(np.max(2 * k * speed0 / m * span, initial=0.0))
-    pieces = int(min(max(COAST_PANELS, np.ceil(stiff)), 512))
+    pieces = int(min(max(COAST_PANELS, np.ceil(stiff)), 4096))
     for _ in range(40):
         edges = refine(graded_edges(np.full(rows, np.inf), np.full(rows, np.inf),
                                     pieces=pieces), level)
@@ -848,7 +848,7 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
         vt = np.minimum(np.where(k > 0, np.sqrt(m * g / np.where(k > 0, k, 1.0)), 1e100),
                         1e100)
     apex[:, TH] = 0.0
-    apex[:, V_] = dr.horizontal_speed(g, zero, th_b, u0, vt)
+    apex[:, V_] = dr.horizontal_speed(g, np.where(rising, zero, th_b), th_b, u0, vt)
     apex[:, S_] = np.nan
     # the descent: from the top of the coast (the apex, or burnout if already falling)
     top = np.minimum(th_b, 0.0)
