@@ -652,7 +652,9 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
     # split at V = 0 (for a vertical rocket, the apex within the burn)
     held = r["vertical"] | (~free & ~exits)
     s0 = main["sign"]
-    turns = held & ~stay & (r["k"] > 0) & (s0 * y[:, V_] < 0)
+    # (beyond the turn, sign·kV² continues analytically but blows up in finite time, so an
+    # end that is not finite also asks for the search)
+    turns = held & ~stay & (r["k"] > 0) & ((s0 * y[:, V_] < 0) | ~np.isfinite(y[:, V_]))
     if turns.any():
         # up to down (the apex in the burn), or down to up (a sinking rocket caught by a
         # rising thrust, the air pulse's)
