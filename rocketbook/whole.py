@@ -546,8 +546,11 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
 
 
 def _motion_rows(mask, phase, r, a, b, y, pad, free, level, grid, describe, sign=None):
-    """:func:`_motion` for the rows ``mask`` only (the others keep their state ``y``)."""
+    """:func:`_motion` for the rows ``mask`` only (the others keep their state ``y``);
+    no segment (None) when there are none."""
     idx = np.flatnonzero(mask)
+    if len(idx) == 0:
+        return y, None
     if len(idx) == len(mask):
         y2, seg = _motion(phase, r, a, b, y, pad, free, level, grid, describe, sign)
         seg["sub"] = idx
@@ -590,7 +593,9 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
     segs = []
     # lift-off: the first q where the net force at rest is positive
     q_lift = a.copy()
-    waiting = ~lifted
+    # (an empty phase lifts nobody: its formulas need not hold at its one point, e.g. the
+    # choked thrust of a pulse that starts below the choking pressure)
+    waiting = ~lifted & (a != b)
     if waiting.any():
         # most rockets lift off at once: only those whose net force at rest is not
         # positive at the start of the phase need the search
@@ -623,7 +628,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
     if pad_rows.any():
         y, seg = _motion_rows(pad_rows, phase, r, a, q_lift, y, np.ones(rows, bool),
                               np.zeros(rows, bool), level, grid, describe)
-        segs.append(seg)
+        segs += [seg] if seg is not None else []
     lift_t = np.where(newly, y[:, T_], np.nan)
     free = y[:, S_] >= r["rail"]
     stay = ~lifted                                   # never leaves the pad in this phase
@@ -646,7 +651,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         y_start = np.where(exits[:, None], y_r, y)
         y, seg2 = _motion_rows(exits, phase, r, q_r, b, y_start, stay, exits | free, level,
                                grid, describe)
-        segs.append(seg2)
+        segs += [seg2] if seg2 is not None else []
     # a rocket on a held heading (vertical, or still on its rail) whose speed turns from up
     # to down while the thrust lasts: the drag turns round with it, so the sub-phase is
     # split at V = 0 (for a vertical rocket, the apex within the burn)
@@ -672,7 +677,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         y_start = np.where(turns[:, None], y_t, y)
         y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, main["free"], level,
                                grid, describe, sign=np.where(turns, -s0, s0))
-        segs.append(seg3)
+        segs += [seg3] if seg3 is not None else []
     return y, lifted, segs, lift_t, exit_state
 
 
@@ -877,8 +882,14 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
         need = lands & np.isnan(lo)
         if not need.any():
             break
-        th = np.where(need, -np.pi / 2 + (th + np.pi / 2) / 4, th)
-        h = np.where(need, height(th), h)
+        # (no closer to -90° than 1e-7 rad, where the hodograph's log(sec + tan) fails)
+        th = np.where(need, np.maximum(-np.pi / 2 + (th + np.pi / 2) / 4,
+                                       -np.pi / 2 + 1e-7), th)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            h = np.where(need, height(th), h)
+        if np.all(~need | (th <= -np.pi / 2 + 1e-7)):
+            lo = np.where(need & (h < 0), th, lo)
+            break
     lo = np.where(lands, lo, top)
     for _ in range(iterations):
         u = dr.horizontal_speed(g, th, th_b, u0, vt)
@@ -902,7 +913,9 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
     land[:, TH] = th
     land[:, V_] = u / np.cos(th)
     land[~lands] = np.nan
-    return apex, land
+    found = ~lands | np.isfinite(lo)
+    land[~found] = np.nan
+    return apex, land, found
 
 
 def _coast_events(segs, apex_needed):
@@ -1030,11 +1043,15 @@ def _fly(q, level, grid, describe, keep=False):
     # slanted coasts by quadrature over the heading (chapter 9's hodograph); vertical ones
     # that start falling, and the sampled path of a single flight, by collocation in time
     slanted = lifted & ~closed & ~q["vertical"]
+    lost = np.zeros(rows, bool)
     if slanted.any():
         w = np.flatnonzero(slanted)
-        a_, l_ = _slanted_coast(_rows(q, w), y[w], m[w], level, grid)
+        a_, l_, found_land = _slanted_coast(_rows(q, w), y[w], m[w], level, grid)
         apex[w], land[w] = a_, l_
-    general = lifted & ~closed & (q["vertical"] | keep)
+        # a descent that turns vertical before it lands (a light bottle, much drag): the
+        # heading comes within 1e-7 rad of -90°, and the coast in time takes over
+        lost[w] = ~found_land
+    general = lifted & ~closed & (q["vertical"] | keep | lost)
     coast_segs = []
     if general.any():
         w = np.flatnonzero(general)
@@ -1042,7 +1059,7 @@ def _fly(q, level, grid, describe, keep=False):
         coast_segs = _coast(r, y[w], m[w], level, grid, describe)
         need_apex = vz_b[w] > 0
         ca, cl = _coast_events(coast_segs, need_apex)
-        fill = q["vertical"][w]            # slanted rows keep their quadrature events
+        fill = q["vertical"][w] | lost[w]   # slanted rows keep their quadrature events
         for cart, out in ((ca, apex), (cl, land)):
             full = np.full((len(w), K_STATE), np.nan)
             full[:, T_], full[:, X_], full[:, H_], full[:, WD] = (cart[:, 0], cart[:, 3],
@@ -1082,6 +1099,15 @@ def _fly(q, level, grid, describe, keep=False):
             found[rws[hit]] = True
     higher = found & ~(apex[:, H_] >= powered_apex[:, H_])
     apex[higher] = powered_apex[higher]
+    # a rocket that lifts off and at once sinks (its net force turns down within the first
+    # node): its vertical velocity is never positive at a node, and the apex is lift-off
+    sinks = lifted & np.isnan(apex[:, T_])
+    if sinks.any():
+        for seg in segs:
+            rws = seg["rows"]
+            at_lift = sinks[rws] & ~seg["pad"] & (seg["start"][:, T_] == lift_t[rws])
+            apex[rws[at_lift]] = seg["start"][at_lift]
+            sinks[rws[at_lift]] = False
     # rockets that never leave the pad: everything stays at the start
     never = ~lifted
     if never.any():
