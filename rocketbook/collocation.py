@@ -64,7 +64,7 @@ change by at least 30 %) before falling back to panel by panel."""
 
 
 def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray,
-           describe=None, sequential: bool = False):
+           describe=None, sequential: bool = False, tol: float | None = None):
     """Solve Y' = derivative(Y, p) (d/dσ, at the nodes) from y0 (rows, k) by Picard
     iteration: over the whole phase at once (p is None: Y holds every panel), which needs
     the fewest array operations and converges whenever the phase is short against the
@@ -72,6 +72,8 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
     panel (p the panel, Y its nodes), the Gauss-Legendre Runge-Kutta step solved by fixed
     point, which converges whenever each panel is.
 
+    ``tol``: the fixed point's relative tolerance (default ``PICARD_TOL``; a caller that
+    needs fewer digits asks for fewer sweeps).
     ``floor`` (rows, k): the smallest scale each component is judged against.  Returns the
     node values (rows, panels, n, k), the panel starts (rows, panels, k) and the end values
     (rows, k); rows whose fixed point does not settle on some panel get NaN from there on
@@ -79,6 +81,7 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
     """
     rows, panels = half.shape
     k = y0.shape[1]
+    tol = PICARD_TOL if tol is None else tol
     if not sequential:
         Y = np.broadcast_to(y0[:, None, None, :], (rows, panels, grid.n, k))
         scale, last = None, np.inf
@@ -89,7 +92,7 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
                     scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
                 change = np.abs(new - Y)
                 Y = new
-                if (change <= PICARD_TOL * scale).all():
+                if (change <= tol * scale).all():
                     return Y, starts, end
                 worst = float(np.max(change / scale))
                 # diverging, or contracting too slowly to finish: panel by panel instead
@@ -109,7 +112,7 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
             new, _, end = accumulate(derivative(Yp, p), y, h, grid)
             if scale is None:
                 scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
-            ok = np.abs(new - Yp) <= PICARD_TOL * scale
+            ok = np.abs(new - Yp) <= tol * scale
             Yp = new
             if ok.all():
                 break

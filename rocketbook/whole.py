@@ -71,6 +71,9 @@ NODES, COARSE = 16, 12
 TOLERANCE = 1e-10
 """Largest estimated relative error of the reported events (each against its scale), by
 default; ``solve(..., tolerance=...)`` (and ``sweep``, ``fly``) asks for another."""
+_FIXED_POINT = [None]
+"""The Picard tolerance of the solve in progress (``solve`` sets it: a thousandth of the
+error asked for, and never tighter than ``collocation.PICARD_TOL``)."""
 LOOSE = 1e-8
 """From this tolerance up, 10 and 8 nodes per panel instead of 16 and 12 (a quicker sweep
 for sliders; the estimate still holds every rocket to the tolerance asked for)."""
@@ -424,9 +427,9 @@ def _tube(r, level, grid, describe):
         Fp, dsp = F[:, sl], ds[:, sl]
         return (2 * (Fp / m - g * sin0) - 2 * k * Y[..., 0] / m)[..., None] * dsp[..., None]
 
-    Y, _, end = picard(dQ, np.zeros((rows, 1)), half, grid,
-                       np.maximum(2 * (F / m).max(axis=(1, 2)) * r["launch_tube_length"],
-                                  1e-300)[:, None], describe)
+    floor = np.maximum(2 * (F / m).max(axis=(1, 2)) * r["launch_tube_length"], 1e-300)
+    Y, _, end = picard(dQ, np.zeros((rows, 1)), half, grid, floor[:, None], describe,
+                       tol=_FIXED_POINT[0])
     Q = Y[..., 0]
     if np.any(Q < 0) or np.any(end[:, 0] <= 0):
         raise ValueError("the rocket stalls on its launch tube: the air's push "
@@ -520,7 +523,8 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
 
     floor = np.stack([np.maximum(np.abs(y0[:, V_]), (r["g"] * 1e-3)), np.ones(rows)], axis=1)
     cols = [V_] if upright else [V_, TH]
-    Y, _, end = picard(derivative, y0[:, cols], half, grid, floor[:, :len(cols)], describe)
+    Y, _, end = picard(derivative, y0[:, cols], half, grid, floor[:, :len(cols)], describe,
+                       tol=_FIXED_POINT[0])
     V = Y[..., 0]
     th = np.broadcast_to(th_held, V.shape) if upright else Y[..., 1]
     end = end if not upright else np.stack([end[:, 0], y0[:, TH]], axis=1)
@@ -775,7 +779,8 @@ def _coast(r, yb, m, level, grid, describe):
             return np.stack([-k3 / m3 * sp * ux * dt, (-g3 - k3 / m3 * sp * uz) * dt], -1)
 
         floor = np.maximum(np.abs(start[:, 1:3]), (g * span)[:, None])
-        Y, _, end = picard(derivative, start[:, 1:3], half, grid, floor, describe)
+        Y, _, end = picard(derivative, start[:, 1:3], half, grid, floor, describe,
+                           tol=_FIXED_POINT[0])
         ux, uz = Y[..., 0], Y[..., 1]
         sp = np.hypot(ux, uz)
         passive = np.stack([np.ones_like(ux) * dt, ux * dt, uz * dt, k3 * sp**3 * dt], -1)
@@ -1169,6 +1174,15 @@ def solve(p: dict, describe=None, keep=False, nodes_fixed=None,
         raise ValueError(f"tolerance must be in [1e-13, 1e-3], got {tolerance!r}")
     q = prepare(p)
     rows = len(q["p0"])
+    from .collocation import PICARD_TOL
+    _FIXED_POINT[0] = max(PICARD_TOL, tol * 1e-3)
+    try:
+        return _solve_levels(q, rows, describe, keep, nodes_fixed, tol)
+    finally:
+        _FIXED_POINT[0] = None
+
+
+def _solve_levels(q, rows, describe, keep, nodes_fixed, tol):
     if nodes_fixed is not None:
         out = _fly(q, 0, gauss_grid(int(nodes_fixed)), describe, keep)
         out["error_estimate"] = np.full(rows, np.nan)
