@@ -257,6 +257,18 @@ class WaterPhase:
                                                                         None], 0) - x, 0), 1))
         return x, np.broadcast_to(jac, x.shape), d
 
+    def sigma(self, r, a, b, xs):
+        """σ of air-column lengths xs (rows, samples) -> (rows, samples, 1): the inverse
+        of :meth:`geometry`."""
+        use_w = r["use_w"][:, None]
+        x_e = np.where(r["use_w"], r["x_e"], 0.0)[:, None]
+        wa = np.sqrt(np.where(use_w, x_e - a[:, None], 0.0))
+        wb = np.sqrt(np.where(use_w, np.maximum(x_e - b[:, None], 0.0), 0.0))
+        w = np.sqrt(np.where(use_w, np.maximum(x_e - xs, 0.0), 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = np.where(use_w, (w - wa) / (wb - wa), (xs - a[:, None]) / (b - a)[:, None])
+        return (2 * np.nan_to_num(u) - 1)[..., None]
+
     def edges(self, r, a, b, level):
         """Panels graded towards x = 0 (left) and the pole of 1/M beyond the end of the
         water (right), measured in the phase's own variable (x, or w) as in
@@ -336,6 +348,19 @@ class AirPhase:
         wa, wb = np.sqrt(np.maximum(a3 - rb, 0)), np.sqrt(np.maximum(b3 - rb, 0))
         w = wa + (wb - wa) * u
         return rb + w**2, w * (wb - wa), w**2
+
+    def sigma(self, r, a, b, rhos):
+        """σ of densities rhos (rows, samples) -> (rows, samples, 1): the inverse of
+        :meth:`geometry`."""
+        a2, b2 = a[:, None], b[:, None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            if self.choked:
+                u = np.log(rhos / a2) / np.log(b2 / a2)
+            else:
+                rb = r["rho_b"][:, None]
+                wa, wb = np.sqrt(np.maximum(a2 - rb, 0)), np.sqrt(np.maximum(b2 - rb, 0))
+                u = (np.sqrt(np.maximum(rhos - rb, 0)) - wa) / (wb - wa)
+        return (2 * np.nan_to_num(u) - 1)[..., None]
 
     def edges(self, r, a, b, level):
         rows = len(a)
@@ -618,7 +643,7 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
 
         def net(qs):
             # the net force at rest at the natural-variable values qs (rows, samples)
-            sig = _to_sigma(phase, rw, a[w], b[w], qs)
+            sig = phase.sigma(rw, a[w], b[w], qs)
             _, T, m, _ = phase.rates(rw, a[w], b[w], sig, pad=np.ones(len(w), bool))
             return (T - m * rw["g"][:, None, None] * rw["sin0"][:, None, None])[:, :, 0]
 
@@ -690,28 +715,6 @@ def _from_sigma(phase, r, a, b, sigma):
     return q[:, 0, 0]
 
 
-def _to_sigma(phase, r, a, b, qs):
-    """σ of the natural-variable values qs (rows, samples) -> (rows, samples, 1)."""
-    qs = np.asarray(qs, dtype=float)
-    if isinstance(phase, WaterPhase):
-        use_w = r["use_w"][:, None]
-        x_e = np.where(r["use_w"], r["x_e"], 0.0)[:, None]
-        wa = np.sqrt(np.where(use_w, x_e - a[:, None], 0.0))
-        wb = np.sqrt(np.where(use_w, np.maximum(x_e - b[:, None], 0.0), 0.0))
-        w = np.sqrt(np.where(use_w, np.maximum(x_e - qs, 0.0), 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = np.where(use_w, (w - wa) / (wb - wa), (qs - a[:, None]) / (b - a)[:, None])
-    elif phase.choked:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = np.log(qs / a[:, None]) / np.log(b / a)[:, None]
-    else:
-        rb = r["rho_b"][:, None]
-        wa, wb = np.sqrt(np.maximum(a[:, None] - rb, 0)), np.sqrt(np.maximum(b[:, None] - rb, 0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = (np.sqrt(np.maximum(qs - rb, 0)) - wa) / (wb - wa)
-    return (2 * np.nan_to_num(u) - 1)[..., None]
-
-
 # --- the coast ---------------------------------------------------------------------------------
 
 def _coast_mass(r):
@@ -721,17 +724,25 @@ def _coast_mass(r):
     return np.where(r["pulse"], r["dry_mass"] + pulse_air, r["dry_total"] + water_left)
 
 
+def _terminal_speed(r, m):
+    """The coasting rockets' terminal speed (chapter 9) and where the drag matters: rows
+    without drag, or with a drag too weak to square, get 1e100, for which every closed form
+    of the coast is the drag-free one to rounding."""
+    dr = _gen()[3]
+    drag = r["k"] > 0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        vt = dr.terminal_speed(r["frontal_area"], np.where(drag, r["drag_coefficient"], 1.0),
+                               m, r["g"], np.where(drag, r["air_density"], 1.0))
+    drag &= vt < 1e100
+    return drag, np.where(drag, vt, 1e100)
+
+
 def _vertical_coast(r, yb, m):
     """Closed forms of chapter 9: apex and landing of a vertical coast from an upward speed."""
     dr = _gen()[3]
-    g, k = r["g"], r["k"]
+    g = r["g"]
     Vb, hb = yb[:, V_], yb[:, H_]
-    drag = k > 0
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        vt = np.where(drag, dr.terminal_speed(r["frontal_area"], np.where(drag, r[
-            "drag_coefficient"], 1.0), m, g, np.where(drag, r["air_density"], 1.0)), np.inf)
-    drag &= vt < 1e100                      # a drag too weak to matter (and to square)
-    vts = np.where(drag, vt, 1e100)        # no drag: the rows take the drag-free forms
+    drag, vts = _terminal_speed(r, m)
     t_up = np.where(drag, dr.time_to_apex(Vb, g, vts), Vb / g)
     rise = np.where(drag, dr.rise_height(Vb, g, vts), Vb**2 / (2 * g))
     H = hb + rise
@@ -762,7 +773,7 @@ def _coast(r, yb, m, level, grid, describe):
     # settles on each (a light bottle with a large frontal area slows within metres)
     # (2kV/M is the drag's rate of change with speed; V is at most the burnout speed going
     # up and below the terminal speed coming down)
-    speed0 = np.maximum(np.hypot(vx, vz), np.sqrt(g * m / np.maximum(k, 1e-300)))
+    speed0 = np.maximum(np.hypot(vx, vz), _terminal_speed(r, m)[1])
     speed0 = np.minimum(speed0, np.hypot(vx, vz) + g * span)
     stiff = float(np.max(2 * k * speed0 / m * span, initial=0.0))
     pieces = int(min(max(COAST_PANELS, np.ceil(stiff)), 4096))
@@ -797,7 +808,7 @@ def _coast(r, yb, m, level, grid, describe):
     return segs
 
 
-def _heading_quadrature(r, yb, m, lo, hi, level, grid):
+def _heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
     """Time, downrange, height and drag work gained over headings from ``hi`` down to
     ``lo`` (rows,) of slanted coasts that left burnout in state ``yb``: the hodograph
     u(θ) of chapter 9 in closed form, and
@@ -805,13 +816,10 @@ def _heading_quadrature(r, yb, m, lo, hi, level, grid):
         dt = u dθ'/(g cos²θ),  dX = u dt,  dh = u tanθ dt,  dW = k (u/cosθ)³ dt
 
     (θ' = -θ, as the heading only falls), by Gauss-Legendre quadrature on panels graded
-    towards θ = ±90°, where the integrands have their singular points."""
+    towards θ = ±90°, where the integrands have their singular points; ``u0`` is the
+    horizontal speed at burnout, ``vt`` the terminal speed (``_terminal_speed``)."""
     dr = _gen()[3]
     g, k = r["g"], r["k"]
-    u0 = yb[:, V_] * np.cos(yb[:, TH])
-    with np.errstate(divide="ignore", over="ignore"):
-        vt = np.where(k > 0, np.sqrt(m * g / np.where(k > 0, k, 1.0)), 1e100)
-    vt = np.minimum(vt, 1e100)
     span = hi - lo
     th_b = yb[:, TH]
     # u has a branch point above the burnout heading, where 1/u² of the hodograph would
@@ -843,22 +851,20 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
     (dh/dθ = -u² tanθ/(g cos²θ), in closed form)."""
     dr = _gen()[3]
     rows = len(m)
-    g, k = r["g"], r["k"]
+    g = r["g"]
     th_b = yb[:, TH]
     zero = np.zeros(rows)
 
     rising = th_b > 0
     # (an empty span for a coast that starts falling: above θ_b the hodograph is no path)
-    up = _heading_quadrature(r, yb, m, np.where(rising, zero, th_b), th_b, level, grid)
+    u0 = yb[:, V_] * np.cos(th_b)
+    _, vt = _terminal_speed(r, m)
+    up = _heading_quadrature(r, yb, u0, vt, np.where(rising, zero, th_b), th_b, level, grid)
     apex = np.full((rows, K_STATE), np.nan)
     apex[:, T_] = yb[:, T_] + np.where(rising, up[:, 0], 0.0)
     apex[:, X_] = yb[:, X_] + np.where(rising, up[:, 1], 0.0)
     apex[:, H_] = yb[:, H_] + np.where(rising, up[:, 2], 0.0)
     apex[:, WD] = yb[:, WD] + np.where(rising, up[:, 3], 0.0)
-    u0 = yb[:, V_] * np.cos(th_b)
-    with np.errstate(divide="ignore", over="ignore"):
-        vt = np.minimum(np.where(k > 0, np.sqrt(m * g / np.where(k > 0, k, 1.0)), 1e100),
-                        1e100)
     apex[:, TH] = 0.0
     apex[:, V_] = dr.horizontal_speed(g, np.where(rising, zero, th_b), th_b, u0, vt)
     apex[:, S_] = np.nan
@@ -876,7 +882,7 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
     base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
 
     def height(th):
-        return h_top + _heading_quadrature(r, yb, m, th, top, level, grid)[:, 2]
+        return h_top + _heading_quadrature(r, yb, u0, vt, th, top, level, grid)[:, 2]
 
     hi, lo = top.copy(), np.full(rows, np.nan)
     h = height(th)
@@ -908,7 +914,7 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
         h = height(th)
         lo = np.where(lands & (h < 0), th, lo)
         hi = np.where(lands & (h >= 0), th, hi)
-    dq = _heading_quadrature(r, yb, m, th, top, level, grid)
+    dq = _heading_quadrature(r, yb, u0, vt, th, top, level, grid)
     land = np.full((rows, K_STATE), np.nan)
     land[:, T_] = base[:, 0] + dq[:, 0]
     land[:, X_] = base[:, 1] + dq[:, 1]
@@ -958,12 +964,6 @@ def _at(seg, sig):
 
 # --- one flight of a batch, at one resolution -------------------------------------------------
 
-def _merge(full, idx, part):
-    out = full.copy()
-    out[idx] = part
-    return out
-
-
 def _event(y, sin=None):
     """An event's numbers from states (rows, 8): t, height, vertical velocity, speed, range."""
     return dict(t=y[:, T_], height=y[:, H_], velocity=y[:, V_] * sin, speed=np.abs(y[:, V_]),
@@ -978,7 +978,6 @@ def _fly(q, level, grid, describe, keep=False):
     """Every event of every rocket of the batch q at one resolution; with ``keep`` also the
     segments (for sampling a single flight)."""
     rows = len(q["p0"])
-    nan = np.full(rows, np.nan)
     y = np.zeros((rows, K_STATE))
     y[:, TH] = q["theta0"]
     lifted = np.zeros(rows, bool)
@@ -986,13 +985,13 @@ def _fly(q, level, grid, describe, keep=False):
     ev = {}
     # 1. the launch tube
     tube = q["tube"]
-    ev["tube_exit"] = nan[:, None] * np.ones(K_STATE)
+    ev["tube_exit"] = np.full((rows, K_STATE), np.nan)
     if tube.any():
         w = np.flatnonzero(tube)
         yt, seg = _tube(_rows(q, w), level, grid, describe)
         y[w] = yt
         lifted[w] = True
-        ev["tube_exit"] = _merge(ev["tube_exit"], w, yt)
+        ev["tube_exit"][w] = yt
         seg["rows"] = w[seg["sub"]]
         segs.append(seg)
     lift_t = np.where(tube, 0.0, np.nan)
@@ -1287,13 +1286,12 @@ def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
             F, P = TubePhase().force(r, s_)
             F, P = F.ravel(), P.ravel()
             m = np.full(len(sig), _masses_full(r)[0])
-            temp = nan.copy()
             u, xw, rho_g = nan.copy(), nan.copy(), nan.copy()
-            vol = r["bottle_area"][0] * r["x0"][0] - r["launch_tube_area"][0] * (
-                r["launch_tube_length"][0] - st[:, S_])
-            temp = r["T0"][0] * (P / r["p0"][0]) * vol / (
-                r["bottle_area"][0] * r["x0"][0] - r["launch_tube_area"][0]
-                * r["launch_tube_length"][0])
+            # the adiabatic law (chapter 1), with the air's volumes for its column lengths
+            start = r["bottle_area"][0] * r["x0"][0] - (r["launch_tube_area"][0]
+                                                        * r["launch_tube_length"][0])
+            vol = start + r["launch_tube_area"][0] * st[:, S_]
+            temp = _gen()[0].air_temperature(r["T0"][0], start, vol, r["gamma"][0])
         else:
             phase = (WaterPhase(q) if seg["phase"] == "water"
                      else AirPhase(q, seg["phase"] == "air (choked)"))
@@ -1380,11 +1378,11 @@ def _coast_path(q, sol):
     dr = _gen()[3]
     b = {k: float(sol[f"burnout_{k}"][0]) for k in ("t", "height", "velocity", "downrange")}
     apex_t, land_t = float(sol["apex_t"][0]), float(sol["landing_t"][0])
-    g, k = float(q["g"][0]), float(q["k"][0])
+    g = float(q["g"][0])
     m = float(sol["coast_mass"][0])
     segs = sol["coast_segments"]
     if not segs:                      # vertical, closed forms of chapter 9
-        vt = np.sqrt(m * g / k) if k > 0 else np.inf
+        vt = float(_terminal_speed(_rows(q, np.array([0])), np.array([m]))[1][0])
         H = float(sol["apex_height"][0])
 
         def path(t):
@@ -1396,7 +1394,7 @@ def _coast_path(q, sol):
                 return _vertical_path(t, up, tu, td)
 
         def _vertical_path(t, up, tu, td):
-            if k > 0:
+            if vt < 1e100:
                 h_up = b["height"] + dr.rising_height(b["velocity"], g, tu, vt)
                 v_up = dr.rising_velocity(b["velocity"], g, tu, vt)
                 h_dn = H - dr.fallen_distance(g, td, vt)
