@@ -79,6 +79,7 @@ LOOSE = 1e-8
 for sliders; the estimate still holds every rocket to the tolerance asked for)."""
 MAX_LEVEL = 6
 MAX_LOG_SPAN = 3.0      # largest range of ln ρ per panel of the choked air pulse
+MAX_TURNS = 4           # sign changes of the speed on a held heading within one phase
 COAST_PANELS = 8
 EVENTS = ("liftoff", "tube_exit", "water_out", "rail_exit", "burnout", "apex", "landing")
 
@@ -681,32 +682,41 @@ def _powered(phase, r, a, b, y0, lifted, level, grid, describe):
         y, seg2 = _motion_rows(exits, phase, r, q_r, b, y_start, stay, exits | free, level,
                                grid, describe)
         segs += [seg2] if seg2 is not None else []
-    # a rocket on a held heading (vertical, or still on its rail) whose speed turns from up
-    # to down while the thrust lasts: the drag turns round with it, so the sub-phase is
-    # split at V = 0 (for a vertical rocket, the apex within the burn)
+    # a rocket on a held heading (vertical, or still on its rail) whose speed changes sign
+    # while the thrust lasts (up to down: the apex within the burn; down to up: a sinking
+    # rocket caught again by its thrust): the drag turns round with it, so the sub-phase is
+    # split at each V = 0 (beyond one, sign·kV² continues analytically, and may blow up)
     held = r["vertical"] | (~free & ~exits)
-    s0 = main["sign"]
-    # (beyond the turn, sign·kV² continues analytically but blows up in finite time, so an
-    # end that is not finite also asks for the search)
-    turns = held & ~stay & (r["k"] > 0) & ((s0 * y[:, V_] < 0) | ~np.isfinite(y[:, V_]))
-    if turns.any():
-        # up to down (the apex in the burn), or down to up (a sinking rocket caught by a
-        # rising thrust, the air pulse's)
+    cur, ix = main, np.arange(rows)
+    for _ in range(MAX_TURNS):
+        sg, Vn = cur["sign"], cur["Y"][..., V_]
+        end_v = cur["end"][:, V_]
+        crosses = (held[ix] & ~stay[ix] & (r["k"][ix] > 0)
+                   & ((Vn * sg[:, None, None] < 0).any(axis=(1, 2))
+                      | (sg * end_v < 0) | ~np.isfinite(end_v)))
         sig = np.fmin(
-            _root_rows(turns & (s0 > 0), main, main["Y"][..., V_], main["start"][:, V_],
-                       main["end"][:, V_], 0.0, rising=False),
-            _root_rows(turns & (s0 < 0), main, main["Y"][..., V_], main["start"][:, V_],
-                       main["end"][:, V_], 0.0, rising=True))
-        turns &= np.isfinite(sig)
-        sig = np.where(turns, sig, 1.0)
-        main["valid_to"] = np.where(turns, sig, main.get("valid_to", 1.0))
-        y_t = _interval_state(main, sig)
-        y_t[:, V_] = np.where(turns, 0.0, y_t[:, V_])
-        q_t = np.where(turns, _from_sigma(phase, r, main["a"], b, sig), b)
-        y_start = np.where(turns[:, None], y_t, y)
-        y, seg3 = _motion_rows(turns, phase, r, q_t, b, y_start, stay, main["free"], level,
-                               grid, describe, sign=np.where(turns, -s0, s0))
-        segs += [seg3] if seg3 is not None else []
+            _root_rows(crosses & (sg > 0), cur, Vn, cur["start"][:, V_], end_v, 0.0,
+                       rising=False),
+            _root_rows(crosses & (sg < 0), cur, Vn, cur["start"][:, V_], end_v, 0.0,
+                       rising=True))
+        crosses &= np.isfinite(sig)
+        if not crosses.any():
+            break
+        sig = np.where(crosses, sig, 1.0)
+        cur["valid_to"] = np.where(crosses, sig, cur.get("valid_to", 1.0))
+        y_t = _interval_state(cur, sig)
+        y_t[:, V_] = np.where(crosses, 0.0, y_t[:, V_])
+        turn = ix[crosses]
+        q_t, y_start, sign = b.copy(), y.copy(), np.ones(rows)
+        q_t[turn] = _from_sigma(phase, _rows(r, ix), cur["a"], b[ix], sig)[crosses]
+        y_start[turn] = y_t[crosses]
+        sign[turn] = -sg[crosses]
+        mask = np.zeros(rows, bool)
+        mask[turn] = True
+        y, cur = _motion_rows(mask, phase, r, q_t, b, y_start, stay, free, level, grid,
+                              describe, sign=sign)
+        segs.append(cur)
+        ix = cur["sub"]
     return y, lifted, segs, lift_t, exit_state
 
 

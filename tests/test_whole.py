@@ -152,6 +152,9 @@ def test_energy_bookkeeping_balances():
     dict(p0=1.5e5, fill=0.6, drag_coefficient=0.5),        # the apex within the burn
     dict(p0=6.4e5, fill=0.51, bottle_area=0.012, length=0.9, nozzle_area=2.7e-5,
          dry_mass=0.16, drag_coefficient=0.5, air_pulse=True),      # waits on the pad
+    dict(p0=1.5e5, fill=0.43, p_atm=5e4, bottle_area=0.0094, nozzle_area=2.46e-4,
+         dry_mass=0.12, drag_coefficient=0.33, velocity_coefficient=0.69, length=0.5),
+    # ^ its speed turns down and then up again within the water phase
 ])
 def test_cases_against_the_reference(options):
     r = rb.WaterRocket(**options)
