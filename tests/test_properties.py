@@ -229,7 +229,8 @@ def test_whole_flight_against_solve_ivp(rocket):
     assert (f.error_estimate or 0.0) <= whole.TOLERANCE
     landing = f.landing or rb.Event(0.0, 0.0, 0.0)
     scale_t = max(landing.t, f.apex.t, f.burnout.t)
-    scale_v = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, float(np.max(f.speed)))
+    speeds = np.abs(f.velocity) if f.speed is None else f.speed     # the paper's model: vertical
+    scale_v = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, float(np.max(speeds)))
     scale_x = max(abs(f.apex.height), abs(landing.downrange), f.g * f.burnout.t**2 / 2)
     scale = {"t": scale_t, "height": scale_x, "downrange": scale_x, "speed": scale_v}
     assert (f.landing is None) == bool(np.isnan(ref["landing_t"]))

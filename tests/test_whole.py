@@ -31,7 +31,8 @@ def events(f):
 def scales(f):
     landing = f.landing or rb.Event(0.0, 0.0, 0.0)
     t = max(landing.t, f.apex.t, f.burnout.t)
-    V = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, np.max(f.speed))
+    speeds = np.abs(f.velocity) if f.speed is None else f.speed     # the paper's model: vertical
+    V = max(f.burnout.speed, landing.speed, f.g * f.burnout.t, np.max(speeds))
     X = max(abs(f.apex.height), abs(landing.downrange), f.g * f.burnout.t**2 / 2)
     return {"t": t, "height": X, "velocity": V, "speed": V, "downrange": X}
 
