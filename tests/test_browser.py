@@ -8,6 +8,7 @@ import functools
 import http.server
 import os
 import threading
+import time
 from pathlib import Path
 from urllib.parse import urlsplit
 
@@ -96,20 +97,57 @@ def browser(chromium_path):
             b.close()
 
 
+SETTLE_S = 0.5      # no request in flight for this long: the page is done loading
+SETTLE_TIMEOUT_S = 30.0
+
+
+def _settle(page, pending) -> list[str]:
+    """Wait until no request is in flight for SETTLE_S; return those still pending.
+
+    Our own count of requests (started minus finished or failed), not Playwright's
+    "networkidle": that lifecycle event is documented as discouraged and timed out once in
+    CI on a page whose every request had finished (stop 13).
+    """
+    deadline = time.monotonic() + SETTLE_TIMEOUT_S
+    quiet_since = time.monotonic()
+    while time.monotonic() < deadline:
+        if pending:
+            quiet_since = time.monotonic()
+        elif time.monotonic() - quiet_since >= SETTLE_S:
+            return []
+        page.wait_for_timeout(50)
+    return sorted(r.url for r in pending)
+
+
 def _visit(browser, url):
-    """Open url in a fresh context; return (requests, math state, images, console errors)."""
+    """Open url in a fresh context; return (requests, failed, math state, images, console).
+
+    `failed` also lists requests still in flight SETTLE_TIMEOUT_S after the page loaded.
+    """
     context = browser.new_context(viewport={"width": 1280, "height": 900})
     page = context.new_page()
     requests, failed, console = [], [], []
-    page.on("request", lambda r: requests.append(r.url))
-    page.on("requestfailed", lambda r: failed.append(f"{r.url} ({r.failure})"))
+    pending = set()
+
+    def started(r):
+        requests.append(r.url)
+        pending.add(r)
+
+    def failed_(r):
+        pending.discard(r)
+        failed.append(f"{r.url} ({r.failure})")
+
+    page.on("request", started)
+    page.on("requestfinished", lambda r: pending.discard(r))
+    page.on("requestfailed", failed_)
     page.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
     page.on("pageerror", lambda e: console.append(str(e)))
     try:
         page.goto(url, wait_until="load", timeout=60_000)
         math = page.evaluate(MATH_STATE_JS)
         images = page.evaluate(IMAGES_JS)
-        page.wait_for_load_state("networkidle", timeout=30_000)
+        failed += [f"{u} (still pending after {SETTLE_TIMEOUT_S:.0f} s)"
+                   for u in _settle(page, pending)]
         if SCREENSHOT_DIR:
             Path(SCREENSHOT_DIR).mkdir(parents=True, exist_ok=True)
             name = Path(urlsplit(url).path).stem or "index"
@@ -152,8 +190,14 @@ def test_pages_in_chromium(built_html, server, browser):
     problems = []
     pages = _page_names(built_html)
     assert pages, "the build has no pages"
+    from playwright.sync_api import Error as PlaywrightError
+
     for name in pages:
-        requests, failed, math, images, console = _visit(browser, f"{server}/{name}")
+        try:
+            requests, failed, math, images, console = _visit(browser, f"{server}/{name}")
+        except PlaywrightError as e:  # name the page, and go on to check the others
+            problems.append(f"{name}: {type(e).__name__}: {str(e).splitlines()[0]}")
+            continue
         outside = _outside(requests, "http://127.0.0.1:")
         if outside:
             problems.append(f"{name}: requests outside 127.0.0.1: {outside}")
