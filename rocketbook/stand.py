@@ -1,0 +1,199 @@
+"""The static thrust stand, modelled: what the load cells of ``rocketbook.data`` report for a
+rocket that does not move (chapter 13).
+
+A stand does not read the thrust.  It reads the force on the bottle, thrust plus the weight
+of the water that has left (the bottle, nozzle down, gets lighter), through its own response.
+Chapter 13 identifies that response from the records themselves: after the burn the force on
+the bottle is constant, so whatever the reading does then is the instrument.  In the
+2016–18 records it decays exponentially back to the pre-test zero (a first-order high-pass,
+an AC-coupled amplifier or a creeping load path); in the 2020 ones it holds.
+
+So a model is compared with a record like with like: the model's force on the bottle,
+``static_firing``, is passed through the identified response, ``high_pass``, and both are
+reduced by the same ``metrics``.  Nothing here is fitted to the thrust: the time constant
+comes from the post-burn record only, where the thrust is zero.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from .data import SAMPLE_RATE
+
+SMOOTHING = 0.010        # [s] moving average before finding the peak (the stand rings)
+START_FRACTION = 0.10    # the burn starts where the rising reading passes 10 % of its peak
+BURN_FRACTION = 0.20     # burn time: the reading above 20 % of its peak
+WINDOW = (-0.02, 0.35)   # [s] from the start: the impulse window (every test's burn is in it)
+THRESHOLD = 2.0          # [N] chapter 7's "burning" threshold, kept for its impulse metric
+POST_BURN = 3.0          # [s] of record after the post-burn extreme used to fit the decay
+DRY_MASS = 1.0e5         # [kg] a bottle too heavy to lift: the whole flight stays on the pad
+
+
+def high_pass(t, x, tau: float) -> np.ndarray:
+    """The reading y of a first-order high-pass stand, y' = x' - y/τ, y(t0) = 0, for the
+    force x(t) sampled at t; exact when x is linear between samples.
+
+    τ = inf is the ideal stand (y = x - x(t0)).  Over a step dt the exact update is
+    y1 = a·y0 + (x1 - x0)·τ(1 - a)/dt with a = exp(-dt/τ).
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(x, float)
+    if not tau > 0:
+        raise ValueError(f"tau must be > 0 (got {tau!r})")
+    if np.isinf(tau):
+        return x - x[0]
+    dt = np.diff(t)
+    a = np.exp(-dt / tau)
+    gain = -np.expm1(-dt / tau) * tau / dt
+    drive = np.diff(x) * gain
+    y = np.empty_like(x)
+    y[0] = 0.0
+    for i in range(len(dt)):          # a short recursion (a few thousand samples)
+        y[i + 1] = a[i] * y[i] + drive[i]
+    return y
+
+
+def smoothed(y, window: float = SMOOTHING, rate: float = SAMPLE_RATE) -> np.ndarray:
+    n = max(1, int(round(window * rate)))
+    return np.convolve(y, np.ones(n) / n, mode="same")
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """What chapters 7 and 13 read off a record (or a model through the stand)."""
+
+    start: float          # [s] the rising reading passes START_FRACTION of its peak
+    peak: float           # [N] the largest SMOOTHING average
+    burn_time: float      # [s] from start until the reading falls below BURN_FRACTION·peak
+    impulse: float        # [N s] the reading integrated over WINDOW from the start
+    impulse_above_threshold: float  # [N s] chapter 7's: over the run above THRESHOLD
+    minimum_after: float  # [N] the lowest smoothed reading in the second after the peak
+
+
+def metrics(t, y, rate: float = SAMPLE_RATE) -> Metrics:
+    """Reduce a stand reading y(t) (uniformly sampled at ``rate``) to ``Metrics``; applied
+    unchanged to records and to models, so the two are compared like with like."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    sm = smoothed(y, rate=rate)
+    pk = int(np.argmax(sm))
+    peak = float(sm[pk])
+    below = np.flatnonzero(sm[:pk + 1] < START_FRACTION * peak)
+    i0 = below[-1] + 1 if len(below) else 0
+    after = sm[pk:] < BURN_FRACTION * peak
+    i1 = pk + (int(np.argmax(after)) if after.any() else len(after) - 1)
+    start = float(t[i0])
+    w = (t >= start + WINDOW[0]) & (t <= start + WINDOW[1])
+    above = sm > THRESHOLD
+    a0 = pk - int(np.argmin(above[pk::-1])) + 1 if not above[:pk + 1].all() else 0
+    a1 = pk + int(np.argmin(above[pk:])) if not above[pk:].all() else len(above)
+    second = slice(pk, min(len(sm), pk + int(rate)))
+    return Metrics(start=start, peak=peak, burn_time=float(t[i1] - start),
+                   impulse=float(np.trapezoid(y[w], t[w])),
+                   impulse_above_threshold=float(np.trapezoid(y[a0:a1], t[a0:a1])),
+                   minimum_after=float(sm[second].min()))
+
+
+@dataclass(frozen=True)
+class StandFit:
+    """The stand's response identified from one record's post-burn part.
+
+    The reading after the burn is fitted as baseline + A·exp(-rate·(t - t1)), the baseline
+    being the record's own pre-test mean (not fitted).  ``tau`` = 1/rate where the decay is
+    resolved (rate above three standard errors), else inf: a stand that holds its load.
+    """
+
+    name: str
+    year: int | None
+    baseline: float      # [N] mean reading before the test
+    amplitude: float     # [N] A: the reading at the start of the fitted window, above baseline
+    rate: float          # [1/s]
+    rate_sd: float       # [1/s] standard error of the rate (least squares)
+    tau: float           # [s] time constant, or inf
+    window: tuple        # [s] fitted part of the record
+    rms: float           # [N] residual of the fit
+    tau_lower: float     # [s] the smallest τ consistent with the record: 1/(rate + 3 sd)
+
+
+def fit_time_constant(test) -> StandFit:
+    """Identify the stand's time constant from a ``data.StaticTest``'s post-burn record.
+
+    The fitted window starts 30 ms after the post-burn extreme of the reading (the lowest
+    point within a second of the peak if the reading undershoots, else the end of the
+    burn) and lasts ``POST_BURN`` seconds (or to the end of the record).
+    """
+    from scipy.optimize import curve_fit
+
+    t, y = test.t, test.thrust
+    m = metrics(t, y)
+    i_start = int(np.searchsorted(t, m.start))
+    pre = y[:max(10, i_start - int(0.05 * SAMPLE_RATE))]
+    baseline = float(pre.mean())
+    sm = smoothed(y)
+    pk = int(np.argmax(sm))
+    second = slice(pk, min(len(sm), pk + int(SAMPLE_RATE)))
+    lowest = pk + int(np.argmin(sm[second]))
+    if sm[lowest] - baseline < -THRESHOLD:         # undershoot: fit from its bottom
+        t1 = t[lowest] + 0.03
+    else:                                           # no undershoot: after the burn window
+        t1 = m.start + WINDOW[1] + 0.15
+    w = (t >= t1) & (t <= t1 + POST_BURN)
+    tt, yy = t[w] - t1, y[w] - baseline
+
+    def decay(s, amplitude, rate):
+        return amplitude * np.exp(-rate * s)
+
+    p, cov = curve_fit(decay, tt, yy, p0=(float(yy[:20].mean()), 1.0))
+    amplitude, rate = (float(v) for v in p)
+    rate_sd = float(np.sqrt(cov[1, 1]))
+    resolved = rate > 3 * rate_sd and rate > 0
+    tau = 1.0 / rate if resolved else float("inf")
+    hi = rate + 3 * rate_sd
+    return StandFit(name=test.name, year=test.year, baseline=baseline, amplitude=amplitude,
+                    rate=rate, rate_sd=rate_sd, tau=tau,
+                    window=(float(t1), float(t1 + tt[-1])),
+                    rms=float(np.std(yy - decay(tt, *p))),
+                    tau_lower=1.0 / hi if hi > 0 else float("inf"))
+
+
+@dataclass(frozen=True)
+class StaticFiring:
+    """A rocket held on the stand: the force on the bottle and its two parts."""
+
+    t: np.ndarray             # [s] uniform at the stand's sample rate, from -lead
+    thrust: np.ndarray        # [N] the jet's thrust
+    weight_change: np.ndarray  # [N] weight of the water (and air) that has left
+    flight: object            # the whole-flight solution the series come from
+
+    @property
+    def force(self) -> np.ndarray:
+        """What an ideal stand reads: thrust plus the weight lost (nozzle down)."""
+        return self.thrust + self.weight_change
+
+    def reading(self, tau: float) -> np.ndarray:
+        """What a first-order high-pass stand of time constant τ reads."""
+        return high_pass(self.t, self.force, tau)
+
+
+def static_firing(rocket, duration: float = 1.5, lead: float = 0.1,
+                  rate: float = SAMPLE_RATE, samples: int = 4001) -> StaticFiring:
+    """The rocket (a ``WaterRocket`` with any options) held on a stand that does not move.
+
+    Solved by the whole-flight model with the bottle made too heavy to lift (``DRY_MASS``):
+    it then stays on the pad for the whole burn, where the thrust (with the inertial head,
+    the static head ρgh) does not depend on the mass.  Sampled like a record: at ``rate``,
+    from ``-lead`` to ``duration`` seconds, zero force before the valve opens.
+    """
+    if rocket.dry_mass >= DRY_MASS:
+        raise ValueError(f"dry_mass must be below {DRY_MASS:g} kg for a static firing")
+    held = dataclasses.replace(rocket, dry_mass=DRY_MASS)
+    f = held.fly(samples=samples)
+    if f.liftoff is not None:   # pragma: no cover - a thrust above 1e6 N
+        raise ValueError("the rocket lifts the stand's mass: not a static firing")
+    t = np.arange(-lead, duration, 1.0 / rate)
+    thrust = np.interp(t, f.t, f.thrust, left=0.0, right=0.0)
+    lost = f.mass[0] - f.mass
+    weight = held.g * np.interp(t, f.t, lost, left=0.0, right=lost[-1])
+    return StaticFiring(t=t, thrust=thrust, weight_change=weight, flight=f)
