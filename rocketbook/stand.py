@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .data import SAMPLE_RATE
+from .generated.stand_response import high_pass_decay, high_pass_gain
 
 SMOOTHING = 0.010        # [s] moving average before finding the peak (the stand rings)
 START_FRACTION = 0.10    # the burn starts where the rising reading passes 10 % of its peak
@@ -36,7 +37,8 @@ def high_pass(t, x, tau: float) -> np.ndarray:
     force x(t) sampled at t; exact when x is linear between samples.
 
     τ = inf is the ideal stand (y = x - x(t0)).  Over a step dt the exact update is
-    y1 = a·y0 + (x1 - x0)·τ(1 - a)/dt with a = exp(-dt/τ).
+    y1 = a·y0 + (x1 - x0)·τ(1 - a)/dt with a = exp(-dt/τ), derived in chapter 13 and
+    generated into ``rocketbook.generated.stand_response``.
     """
     t = np.asarray(t, float)
     x = np.asarray(x, float)
@@ -45,9 +47,8 @@ def high_pass(t, x, tau: float) -> np.ndarray:
     if np.isinf(tau):
         return x - x[0]
     dt = np.diff(t)
-    a = np.exp(-dt / tau)
-    gain = -np.expm1(-dt / tau) * tau / dt
-    drive = np.diff(x) * gain
+    a = high_pass_decay(dt, tau)
+    drive = np.diff(x) * high_pass_gain(dt, tau)
     y = np.empty_like(x)
     y[0] = 0.0
     for i in range(len(dt)):          # a short recursion (a few thousand samples)
