@@ -40,12 +40,12 @@ def _is_appendix(path: Path) -> bool:
 
 
 def _toctree_globs() -> list[str]:
+    """The entries of every toctree in book/index.md (one per part of the book)."""
     text = (BOOK_DIR / "index.md").read_text(encoding="utf-8")
-    m = re.search(r"```\{toctree\}\n(.*?)```", text, re.S)
-    assert m, "book/index.md has no {toctree}"
-    body = m.group(1)
-    assert ":glob:" in body, "the toctree in book/index.md must be a :glob: toctree"
-    return [ln.strip() for ln in body.splitlines() if ln.strip() and not ln.startswith(":")]
+    bodies = re.findall(r"```\{toctree\}\n(.*?)```", text, re.S)
+    assert bodies, "book/index.md has no {toctree}"
+    return [ln.strip() for body in bodies for ln in body.splitlines()
+            if ln.strip() and not ln.startswith(":")]
 
 
 def test_there_are_notebooks_or_nothing_to_check():

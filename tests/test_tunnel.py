@@ -1,0 +1,123 @@
+"""The drag reduction of the wind-tunnel runs (rocketbook.tunnel)."""
+import numpy as np
+import pytest
+from scipy import stats
+
+from rocketbook import tunnel
+from rocketbook.data import TUNNEL_REFERENCE_AREA, TUNNEL_STEP, TunnelRun, wind_tunnel_runs
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return wind_tunnel_runs()
+
+
+def synthetic_run(q_steps, axial_steps, speeds=None, noise=0.0, seed=0, name="synthetic"):
+    """A TunnelRun whose steps have the given mean q and axial force (20 samples each,
+    scattered by `noise` newtons about the mean but with exactly that mean)."""
+    rng = np.random.default_rng(seed)
+    n = TUNNEL_STEP
+    q = np.repeat(np.asarray(q_steps, float), n)
+    axial = []
+    for a in axial_steps:
+        e = rng.normal(0.0, noise, n) if noise else np.zeros(n)
+        axial.append(a + e - e.mean())
+    axial = np.concatenate(axial)
+    v = np.repeat(np.sqrt(2 * np.asarray(q_steps, float) / 1.2) if speeds is None
+                  else np.asarray(speeds, float), n)
+    ones = np.ones_like(q)
+    return TunnelRun(name=name, pressure=1e5 * ones, temperature=293 * ones,
+                     density=1.2 * ones, airspeed=v, dynamic_pressure=q,
+                     angle_of_attack=0 * ones, normal_force=0 * ones, axial_force=axial)
+
+
+def test_fit_agrees_with_scipy_linregress_on_every_run(runs):
+    for run in runs:
+        fit = tunnel.drag_fit(run)
+        m = run.step_means()
+        keep = m["dynamic_pressure"] > tunnel.MIN_Q
+        lr = stats.linregress(m["dynamic_pressure"][keep], m["axial_force"][keep])
+        assert fit.cd == pytest.approx(lr.slope / TUNNEL_REFERENCE_AREA, rel=1e-10)
+        assert fit.tare == pytest.approx(lr.intercept, rel=1e-9, abs=1e-12)
+        assert fit.cd_se == pytest.approx(lr.stderr / TUNNEL_REFERENCE_AREA, rel=1e-6)
+        assert fit.tare_se == pytest.approx(lr.intercept_stderr, rel=1e-6)
+        assert fit.dof == keep.sum() - 2
+
+
+def test_zero_speed_step_is_left_out_and_read_as_the_tare(runs):
+    base = next(r for r in runs if r.name == "2017_TA_Baseline_10am")
+    assert len(base.steps()) == 5 and tunnel.drag_fit(base).q.size == 4
+    mean, se = tunnel.zero_speed_reading(base)
+    assert mean == pytest.approx(0.018, abs=0.001)      # README: "about 0.018 N"
+    assert 0 < se < 0.005
+    others = [r for r in runs if r is not base]
+    assert all(tunnel.zero_speed_reading(r) is None for r in others)
+
+
+def test_a_clean_line_is_recovered_and_the_naive_cd_drifts_as_one_over_q():
+    S = TUNNEL_REFERENCE_AREA
+    q = np.array([50.0, 100.0, 200.0, 400.0])
+    tare, cd = 0.05, 0.4
+    run = synthetic_run(q, [tare + cd * S * x for x in q], noise=0.01)
+    fit = tunnel.drag_fit(run)
+    assert fit.cd == pytest.approx(cd, rel=1e-9)
+    assert fit.tare == pytest.approx(tare, rel=1e-8)
+    assert fit.residual_rms < 1e-12 and fit.step_se.min() > 1e-3
+    naive = fit.naive_cd
+    assert np.all(np.diff(naive) < 0) and np.all(naive > cd)
+    # the excess over C_D halves each time q doubles
+    assert np.allclose((naive - cd)[1:] / (naive - cd)[:-1], 0.5)
+
+
+def test_too_few_steps_raise():
+    run = synthetic_run([50.0, 200.0], [0.2, 0.7])
+    with pytest.raises(ValueError):
+        tunnel.drag_fit(run)
+    assert tunnel.drag_fit(run, sigma=0.01).dof == 0
+
+
+def test_given_sigma_sets_the_standard_errors(runs):
+    fit = tunnel.drag_fit(runs[1])
+    twice = tunnel.drag_fit(runs[1], sigma=2 * fit.sigma)
+    assert twice.cd == fit.cd and twice.cd_se == pytest.approx(2 * fit.cd_se)
+
+
+def test_pooled_sigma_weights_by_degrees_of_freedom(runs):
+    fits = [tunnel.drag_fit(r) for r in runs]
+    one = tunnel.pooled_sigma(fits[1:2])
+    assert one == pytest.approx(fits[1].sigma)
+    pooled = tunnel.pooled_sigma(fits)
+    assert min(f.sigma for f in fits) < pooled < max(f.sigma for f in fits)
+
+
+def test_band_is_the_spread_of_the_runs(runs):
+    fits = [tunnel.drag_fit(r) for r in runs]
+    lo, hi = tunnel.drag_band(fits)
+    cds = sorted(f.cd for f in fits)
+    assert (lo, hi) == (cds[0], cds[-1]) and lo < hi
+    assert 0.2 < lo and hi < 0.6      # finned bottles at low speed, not a bluff plate
+
+
+def test_speed_trend_finds_a_planted_trend_and_not_an_absent_one():
+    S = TUNNEL_REFERENCE_AREA
+    v = np.array([8.0, 12.0, 16.0, 20.0, 24.0, 28.0])
+    q = 0.5 * 1.2 * v**2
+    rng = np.random.default_rng(3)
+    wobble = rng.normal(0, 1e-3, v.size)
+    flat = synthetic_run(q, 0.03 + 0.35 * S * q + wobble, speeds=v)
+    k = 0.01                                    # C_D rises by 0.01 per m/s
+    rising = synthetic_run(q, 0.03 + (0.35 + k * (v - 15)) * S * q + wobble, speeds=v)
+    t_flat = tunnel.speed_trend([tunnel.drag_fit(flat)])
+    t_rise = tunnel.speed_trend([tunnel.drag_fit(rising)])
+    assert t_flat.p > 0.01 and abs(t_flat.slope) < 3 * t_flat.slope_se
+    assert t_rise.p < 1e-4 and t_rise.slope == pytest.approx(k, rel=0.05)
+    assert t_rise.dof == v.size - 3
+
+
+def test_pooled_trend_keeps_each_runs_own_line(runs):
+    fits = [tunnel.drag_fit(r) for r in runs]
+    trend = tunnel.speed_trend(fits)
+    assert trend.dof == sum(f.q.size for f in fits) - 2 * len(fits) - 1
+    assert 0 <= trend.p <= 1 and trend.slope_se > 0
+    with pytest.raises(ValueError):
+        tunnel.speed_trend([f for f in fits if f.q.size == 3][:1])
