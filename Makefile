@@ -15,12 +15,13 @@ export PYTHONHASHSEED := 0
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
-.PHONY: all venv book test fuzz lab codegen bench clean help
+.PHONY: all venv book pdf test fuzz lab codegen bench clean help
 
 all: book
 
 help:
 	@echo "make book     build the HTML book (book/_build/html/index.html)"
+	@echo "make pdf      the whole book as one PDF (book/_build/rocketbook.pdf)"
 	@echo "make test     run tests/ and every book/*.ipynb under nbval"
 	@echo "make lab      JupyterLab on book/ (edit a chapter's parameters cell, rerun)"
 	@echo "make codegen  re-execute deriving chapters, writing rocketbook/generated/"
@@ -45,6 +46,13 @@ book: $(STAMP)
 	$(PY) -m sphinx -W --keep-going -b html book book/_build/html
 	@echo
 	@echo "The book is built. Open: $(CURDIR)/book/_build/html/index.html"
+
+# One PDF for printing: Sphinx's single-page HTML, printed by headless Chromium (Debian's
+# /usr/bin/chromium, as the browser tests use); math typeset by the build's own MathJax.
+pdf: $(STAMP)
+	$(PY) -m sphinx -W --keep-going -b singlehtml book book/_build/singlehtml
+	$(PY) tools/print_pdf.py book/_build/singlehtml book/_build/rocketbook.pdf
+	@echo "The PDF is built: $(CURDIR)/book/_build/rocketbook.pdf"
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2 --dist loadfile

@@ -528,7 +528,7 @@ def choked_blowdown():
     r = rb.GasRocket(consistent_energy=True)
     f = r.fly()
     ch = np.asarray(f.choked, dtype=bool)
-    P = gfl.blowdown_pressure_choked_consistent(r.p0, f.density[ch], r.rho0, r.gamma)
+    P = gfl.blowdown_pressure_choked_consistent(r.p0, r.gamma, f.density[ch], r.rho0)
     e = float(np.max(np.abs(f.pressure[ch] - P) / P))
     return row("consistent gas rocket, choked: P against the isentrope P0 (ρ/ρ0)^γ",
                "relative 1e-8", f"{e:.0e} over {int(ch.sum())} samples", within(e, 1e-8),
@@ -1098,16 +1098,32 @@ def ideal_stand_chapter7():
                "model: chapter 13's physics, C_d = 1, test 1's inputs")
 
 
-# -- the hook for the wind-tunnel drag band ------------------------------------------------
+# -- the wind-tunnel drag band (an optional check: rocketbook/tunnel.py) ----------------------
+ASSUMED_DRAG_COEFFICIENT = 0.5
+"""The C_D chapters 9, 11 and 12 assume ("a bottle with fins, a common estimate"), as the
+CU Boulder course's verification case does (``asen2012.verification_case()["CD"]``)."""
+
+
 @check(MEASUREMENTS, "tunnel", requires="rocketbook.tunnel")
 def tunnel_drag_band():
-    """HOOK: the wind-tunnel drag band (``rocketbook/tunnel.py``, being written).
+    """Chapter 14: the assumed C_D against the band the wind-tunnel runs give.
 
-    Left out of the table while ``rocketbook.tunnel`` does not exist.  Once it exists this
-    check runs, and it raises until the row is written here: compare chapter 9's
-    ``drag_coefficient`` (0.5) with the band of C_D the tunnel runs give
-    (``rocketbook.data.wind_tunnel_runs``), tolerance "within the measured band", link the
-    tunnel chapter's section, and put the group "tunnel" in the page's groups."""
-    raise NotImplementedError(
-        "rocketbook.tunnel exists: write the wind-tunnel drag-band row in "
-        "rocketbook/vv.py (tunnel_drag_band)")
+    Registered with ``requires="rocketbook.tunnel"``: the one check left out, not failed,
+    while that module does not exist.  More tunnel rows go here, in the same group."""
+    from rocketbook import asen2012, data, tunnel
+
+    runs = data.wind_tunnel_runs()
+    own = [tunnel.drag_fit(r) for r in runs]
+    sigma = tunnel.pooled_sigma(own)
+    fits = [tunnel.drag_fit(r, sigma=sigma) for r in runs]
+    lo, hi = tunnel.drag_band(fits)
+    assumed = asen2012.verification_case()["CD"]
+    if assumed != ASSUMED_DRAG_COEFFICIENT:
+        raise ValueError("the course's C_D is no longer the chapters' 0.5")
+    inside = lo <= assumed <= hi
+    return row(f"the C_D = {assumed:g} of chapters 9, 11, 12 and the course vs the "
+               f"wind-tunnel band over {len(fits)} rockets", "within the measured band",
+               f"band {lo:.3f}–{hi:.3f}", AGREES if inside else UNEXPLAINED,
+               link("14-drag-and-bands", "The band over the rockets"),
+               "" if inside else ("above the band: chapter 14 flies the measured band "
+                                  "instead" if assumed > hi else "below the band"))

@@ -1,0 +1,53 @@
+"""`make pdf`: the single-page HTML book printed to one PDF by headless Chromium, math
+typeset by the build's own MathJax (runs where Chromium is installed, as .ci/run does)."""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks
+
+CHROMIUM = Path(os.environ.get("ROCKETBOOK_CHROMIUM", "/usr/bin/chromium"))
+
+
+@pytest.fixture(scope="module")
+def pdf(built_html, tmp_path_factory):
+    """Exactly `make pdf`'s two steps (after the HTML build, so the execution cache is
+    warm): sphinx -b singlehtml, then tools/print_pdf.py."""
+    if not CHROMIUM.exists():
+        pytest.skip(f"chromium not found at {CHROMIUM}: .ci/run installs it with apt-get")
+    single = BOOK_DIR / "_build" / "singlehtml"
+    env = dict(os.environ, PYTHONHASHSEED="0")
+    build = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b",
+                            "singlehtml", str(BOOK_DIR), str(single)], cwd=REPO_ROOT,
+                           env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
+    out = tmp_path_factory.mktemp("pdf") / "rocketbook.pdf"
+    run = subprocess.run([sys.executable, str(REPO_ROOT / "tools" / "print_pdf.py"),
+                          str(single), str(out)], cwd=REPO_ROOT, env=env,
+                         capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    return out, run.stdout
+
+
+def test_pdf_is_written_with_every_chapter_and_its_math(pdf):
+    path, report = pdf
+    data = path.read_bytes()
+    assert data.startswith(b"%PDF-")
+    pages = len(re.findall(rb"/Type\s*/Page\b", data))
+    assert pages > 2 * len(chapter_notebooks()), f"only {pages} pages"
+    formulas = int(re.search(r"(\d+) formulas typeset", report).group(1))
+    assert formulas > 100, report
+
+
+def test_single_page_has_every_chapter(pdf):
+    html = (BOOK_DIR / "_build" / "singlehtml" / "index.html").read_text(encoding="utf-8")
+    for nb in chapter_notebooks():
+        number = nb.stem.split("-")[0].lstrip("0")
+        assert re.search(rf"<h[1-3][^>]*>(Appendix )?{re.escape(number)} ·", html), (
+            f"{nb.name} not in the single page")
