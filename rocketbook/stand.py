@@ -198,3 +198,38 @@ def static_firing(rocket, duration: float = 1.5, lead: float = 0.1,
     lost = f.mass[0] - f.mass
     weight = held.g * np.interp(t, f.t, lost, left=0.0, right=lost[-1])
     return StaticFiring(t=t, thrust=thrust, weight_change=weight, flight=f)
+
+
+STANDARD_TEST = dict(gauge_pressure=40 * 6894.757, water_mass=1.0, ambient_pressure=83.4e3,
+                     bottle_volume=0.002, bottle_diameter=0.105, throat_diameter=0.021,
+                     T0=284.0)
+"""The CU course's standard static test (data/cu-static-thrust*/README.md), SI units: every
+header says 40 psi gauge and 1000 g of water; a 2 L bottle of 10.5 cm with a 2.1 cm throat;
+Boulder's air, about 83.4 kPa; T0 about the tests' mean (their headers' values are not to be
+trusted)."""
+STAND_PHYSICS = dict(air_pulse=True, inertial_head=True, air_mass=True)
+"""What is present on any stand: the air pulse after the water, the static head of the
+water column, the air's mass (chapter 13)."""
+
+
+def standard_rocket(gauge_pressure=None, water_mass=None, ambient_pressure=None,
+                    bottle_volume=None, bottle_diameter=None, throat_diameter=None,
+                    T0=None, **options):
+    """The course's rocket as a ``WaterRocket`` (a cylinder of the bottle's volume, the
+    throat as the nozzle), with ``STAND_PHYSICS`` on unless ``options`` say otherwise; any
+    argument left None takes its ``STANDARD_TEST`` value.  The gauge reads the pressure
+    above the ambient one: p0 = ambient + gauge."""
+    from .water import WaterRocket
+
+    given = dict(gauge_pressure=gauge_pressure, water_mass=water_mass,
+                 ambient_pressure=ambient_pressure, bottle_volume=bottle_volume,
+                 bottle_diameter=bottle_diameter, throat_diameter=throat_diameter, T0=T0)
+    c = {k: STANDARD_TEST[k] if v is None else v for k, v in given.items()}
+    area = np.pi * c["bottle_diameter"] ** 2 / 4
+    rocket = WaterRocket(p0=c["ambient_pressure"] + c["gauge_pressure"],
+                         p_atm=c["ambient_pressure"], T0=c["T0"],
+                         bottle_area=area, length=c["bottle_volume"] / area,
+                         nozzle_area=np.pi * c["throat_diameter"] ** 2 / 4,
+                         **{**STAND_PHYSICS, **options})
+    # the fill from the water's mass at the rocket's own water density
+    return dataclasses.replace(rocket, fill=c["water_mass"] / rocket.rho / c["bottle_volume"])

@@ -996,24 +996,13 @@ def peer_against_ours():
 
 
 # == measurements ==========================================================================
-STAND_OPTIONS = dict(air_pulse=True, inertial_head=True, air_mass=True)
-"""Chapter 13's physics on the stand: the air pulse, the static head, the air's mass."""
-STAND_T0 = 284.0
-"""[K] chapter 13's air temperature (the records' headers are not to be trusted)."""
+def _stand_rocket(gauge, water_kg, **options):
+    """Chapter 13's model of the course's rocket on the stand (``stand.standard_rocket``:
+    the set-up of the records' READMEs, the stand's physics on) at a test's own recorded
+    gauge pressure [Pa] and water mass [kg]."""
+    from rocketbook import stand
 
-
-def _stand_rocket(gauge, water, cd=1.0, **options):
-    """Chapter 13's model of the course's rocket (bottle, throat and ambient pressure of
-    the same course's verification case, ``asen2012.verification_case``)."""
-    import rocketbook as rb
-    from rocketbook import asen2012
-
-    c = asen2012.verification_case()
-    area = c["A_bottle"]
-    return rb.WaterRocket(p0=c["p_amb"] + gauge, p_atm=c["p_amb"], T0=STAND_T0,
-                          fill=water / 1000.0 / c["vol_bottle"], bottle_area=area,
-                          length=c["vol_bottle"] / area, nozzle_area=cd * c["A_throat"],
-                          **{**STAND_OPTIONS, **options})
+    return stand.standard_rocket(gauge_pressure=gauge, water_mass=water_kg, **options)
 
 
 @functools.lru_cache(maxsize=None)
@@ -1122,7 +1111,7 @@ def tunnel_drag_band():
         raise ValueError("the course's C_D is no longer the chapters' 0.5")
     inside = lo <= assumed <= hi
     return row(f"the C_D = {assumed:g} of chapters 9, 11, 12 and the course vs the "
-               f"wind-tunnel band over {len(fits)} rockets", "within the measured band",
+               f"wind-tunnel band over {len(fits)} tunnel runs", "within the measured band",
                f"band {lo:.3f}–{hi:.3f}", AGREES if inside else UNEXPLAINED,
                link("14-drag-and-bands", "The band over the rockets"),
                "" if inside else ("above the band: chapter 14 flies the measured band "
