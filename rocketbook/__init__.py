@@ -7,6 +7,12 @@ generated module can never block the chapter that regenerates it.
 """
 from importlib import import_module
 
+# Eager, not lazy: the function shares its name with its module, and the first import of
+# the submodule `rocketbook.sweep` (e.g. by rocketbook.bands) would set the package's
+# `sweep` attribute to the module before the lazy lookup below ever ran.  sweep.py
+# imports only NumPy at its top.
+from .sweep import sweep
+
 __all__ = ["WaterRocket", "GasRocket", "Flight", "Event", "sweep", "basic", "paper",
            "codegen", "symbols", "plots"]
 
@@ -15,7 +21,6 @@ _LAZY = {
     "GasRocket": ("rocketbook.gas", "GasRocket"),
     "Flight": ("rocketbook.flight", "Flight"),
     "Event": ("rocketbook.flight", "Event"),
-    "sweep": ("rocketbook.sweep", "sweep"),
 }
 _SUBMODULES = {"basic", "paper", "codegen", "symbols", "plots", "integrate", "water", "gas",
                "flight", "generated"}

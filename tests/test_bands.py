@@ -113,3 +113,12 @@ def test_monte_carlo_spread_matches_the_one_at_a_time_swings(course):
     sw = bands.one_at_a_time(rocket, "apex_height", unc, mapping)
     sd = math.sqrt(sum((hi - lo) ** 2 / 12 for lo, hi in sw.values()))
     assert band.samples.std() == pytest.approx(sd, rel=0.1)
+
+
+def test_sweep_stays_the_function_after_its_module_is_imported():
+    # a fresh interpreter: rocketbook.bands imports the submodule rocketbook.sweep first
+    import subprocess
+    import sys
+    code = ("import rocketbook.bands, rocketbook.sweep, rocketbook as rb; "
+            "assert callable(rb.sweep), rb.sweep")
+    subprocess.run([sys.executable, "-c", code], check=True)
