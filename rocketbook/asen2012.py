@@ -100,6 +100,26 @@ def verification_case(**overrides) -> dict:
     return c
 
 
+def water_rocket_options(case: dict) -> dict:
+    """The options of ``rocketbook.WaterRocket`` that fly ``case`` (a
+    ``verification_case()``) as this model does: chapter 11's mapping, one to one."""
+    return dict(
+        p0=case["p_abs"],                               # gauge + ambient [Pa]
+        fill=case["vol_water"] / case["vol_bottle"],    # water volume / bottle volume
+        p_atm=case["p_amb"],                            # Boulder: 12.1 psi [Pa]
+        bottle_area=case["A_bottle"],                   # 10.5 cm across [m²]
+        length=case["vol_bottle"] / case["A_bottle"],   # a cylinder of 2 L [m]
+        nozzle_area=case["Cd"] * case["A_throat"],      # their C_d is on the area [m²]
+        velocity_coefficient=1.0,                       # ... not on the jet speed
+        dry_mass=case["m_bottle"], T0=case["T_air"], gamma=case["gamma"],
+        rho=case["rho_water"], g=case["g"],
+        R=8.31, molar_mass=8.31 / case["R"],            # R/M = 287 J/(kg K), theirs
+        air_density=case["rho_air_amb"],                # fixed 0.961 kg/m³
+        drag_coefficient=case["CD"], frontal_area=case["A_bottle"],
+        air_pulse=True, air_mass=True, inertial_head=False,
+        launch_angle=case["theta0"], rail_length=case["stand_length"])
+
+
 def _air_pressure(c, m_air):
     """Equations 13-14: bottle pressure in the air phase (isentropic from the end of water).
 

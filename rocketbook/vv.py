@@ -931,16 +931,7 @@ def _peer():
     from rocketbook import asen2012
 
     case = asen2012.verification_case()
-    mapping = dict(
-        p0=case["p_abs"], fill=case["vol_water"] / case["vol_bottle"], p_atm=case["p_amb"],
-        bottle_area=case["A_bottle"], length=case["vol_bottle"] / case["A_bottle"],
-        nozzle_area=case["Cd"] * case["A_throat"], velocity_coefficient=1.0,
-        dry_mass=case["m_bottle"], T0=case["T_air"], gamma=case["gamma"],
-        rho=case["rho_water"], g=case["g"], R=8.31, molar_mass=8.31 / case["R"],
-        air_density=case["rho_air_amb"], drag_coefficient=case["CD"],
-        frontal_area=case["A_bottle"], air_pulse=True, air_mass=True, inertial_head=False,
-        launch_angle=case["theta0"], rail_length=case["stand_length"])
-    return case, rb.WaterRocket(**mapping)
+    return case, rb.WaterRocket(**asen2012.water_rocket_options(case))
 
 
 @check(REFERENCES, "peer")
