@@ -28,6 +28,19 @@ PSI = 6894.757          # Pa per psi
 SAMPLE_RATE = 1652.0    # Hz
 
 
+def moving_average(y, window: float = 0.010, rate: float = SAMPLE_RATE) -> np.ndarray:
+    """y averaged over a centred moving window [s], for samples at ``rate`` [Hz]."""
+    n = max(1, int(round(window * rate)))
+    return np.convolve(y, np.ones(n) / n, mode="same")
+
+
+def run_around(above: np.ndarray, peak: int) -> slice:
+    """The contiguous run of True in ``above`` that contains index ``peak``."""
+    start = peak - int(np.argmin(above[peak::-1])) + 1 if not above[:peak + 1].all() else 0
+    end = peak + int(np.argmin(above[peak:])) if not above[peak:].all() else len(above)
+    return slice(start, end)
+
+
 @dataclass(frozen=True)
 class StaticTest:
     """One static-thrust test: time [s] from the first sample, summed thrust [N]."""
@@ -43,17 +56,13 @@ class StaticTest:
 
     def smoothed(self, window: float = 0.010) -> np.ndarray:
         """Thrust averaged over a moving window [s] (the load cell rings)."""
-        n = max(1, int(round(window * SAMPLE_RATE)))
-        return np.convolve(self.thrust, np.ones(n) / n, mode="same")
+        return moving_average(self.thrust, window)
 
     def burn(self, threshold: float = 2.0) -> slice:
         """Samples of the burn: the contiguous run around the peak where the 10 ms average
         thrust exceeds ``threshold`` N (later ringing of the stand is not counted)."""
-        above = self.smoothed() > threshold
-        peak = int(np.argmax(self.smoothed()))
-        start = peak - int(np.argmin(above[peak::-1])) + 1 if not above[:peak + 1].all() else 0
-        end = peak + int(np.argmin(above[peak:])) if not above[peak:].all() else len(above)
-        return slice(start, end)
+        smooth = self.smoothed()
+        return run_around(smooth > threshold, int(np.argmax(smooth)))
 
     def impulse(self, threshold: float = 2.0) -> float:
         """Total impulse [N s] over the burn (trapezoidal rule on the raw samples)."""

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .data import SAMPLE_RATE
+from .data import SAMPLE_RATE, moving_average, run_around
 from .generated.stand_response import high_pass_decay, high_pass_gain
 
 SMOOTHING = 0.010        # [s] moving average before finding the peak (the stand rings)
@@ -57,8 +57,8 @@ def high_pass(t, x, tau: float) -> np.ndarray:
 
 
 def smoothed(y, window: float = SMOOTHING, rate: float = SAMPLE_RATE) -> np.ndarray:
-    n = max(1, int(round(window * rate)))
-    return np.convolve(y, np.ones(n) / n, mode="same")
+    """y averaged over the stand's SMOOTHING window (the stand rings)."""
+    return moving_average(y, window, rate)
 
 
 @dataclass(frozen=True)
@@ -87,13 +87,11 @@ def metrics(t, y, rate: float = SAMPLE_RATE) -> Metrics:
     i1 = pk + (int(np.argmax(after)) if after.any() else len(after) - 1)
     start = float(t[i0])
     w = (t >= start + WINDOW[0]) & (t <= start + WINDOW[1])
-    above = sm > THRESHOLD
-    a0 = pk - int(np.argmin(above[pk::-1])) + 1 if not above[:pk + 1].all() else 0
-    a1 = pk + int(np.argmin(above[pk:])) if not above[pk:].all() else len(above)
+    run = run_around(sm > THRESHOLD, pk)
     second = slice(pk, min(len(sm), pk + int(rate)))
     return Metrics(start=start, peak=peak, burn_time=float(t[i1] - start),
                    impulse=float(np.trapezoid(y[w], t[w])),
-                   impulse_above_threshold=float(np.trapezoid(y[a0:a1], t[a0:a1])),
+                   impulse_above_threshold=float(np.trapezoid(y[run], t[run])),
                    minimum_after=float(sm[second].min()))
 
 
