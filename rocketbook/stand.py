@@ -157,6 +157,18 @@ def fit_time_constant(test) -> StandFit:
                     tau_lower=1.0 / hi if hi > 0 else float("inf"))
 
 
+HOLDS = 10.0   # [s] a stand whose every fitted τ is longer (or unresolved) holds its load
+
+
+def stand_time_constant(fits) -> float:
+    """One stand's τ from the ``StandFit``s of its records: inf if it holds its load (every
+    τ unresolved or above ``HOLDS``), else their median."""
+    taus = [f.tau for f in fits]
+    if all(np.isinf(x) or x > HOLDS for x in taus):
+        return float("inf")
+    return float(np.median(taus))
+
+
 @dataclass(frozen=True)
 class StaticFiring:
     """A rocket held on the stand: the force on the bottle and its two parts."""

@@ -1009,8 +1009,7 @@ def _stand_years() -> dict:
     out = {}
     for year, tests in sorted(years.items()):
         fits = [stand.fit_time_constant(s) for s in tests]
-        held = all(np.isinf(f.tau) or f.tau > 10 for f in fits)
-        tau = np.inf if held else float(np.median([f.tau for f in fits]))
+        tau = stand.stand_time_constant(fits)
         measured = [stand.metrics(s.t, s.thrust) for s in tests]
         model = []
         for s in tests:
