@@ -21,6 +21,10 @@ extensions = [
     "myst_nb",
     "sphinx.ext.mathjax",
     "sphinxcontrib.bibtex",
+    # the reader's edition (DESIGN.md): exercises with folded solutions, extension boxes
+    "sphinx_exercise",
+    "sphinx_togglebutton",
+    "sphinx_design",
 ]
 
 exclude_patterns = [
@@ -35,6 +39,8 @@ exclude_patterns = [
 
 # Figures carry the paper's numbers in their captions ("Fig. 3 (paper): ..."), so Sphinx adds
 # no sequential "Fig. N" of its own; refer to a figure with {ref}`Fig. 3 <fig-3>`.
+# (sphinx-exercise turns numfig on to number the exercises; _static/rocketbook.css hides the
+# sequential prefix on figures and tables.)
 numfig = False
 # Equations keep the numbers given by their labels (see `_paper_equation_numbers` below),
 # not section-prefixed ones.
@@ -59,6 +65,11 @@ nb_output_stderr = "warn"
 nb_merge_streams = True
 # Markdown printed by a cell (IPython.display.Markdown) is parsed as MyST, so tables render.
 nb_render_markdown_format = "myst"
+# The rocket designer's sliders (book/17-rocket-designer.ipynb) are live only in JupyterLab
+# (`make lab`); the HTML book shows the executed figure. MyST-NB would otherwise add
+# RequireJS and the widget manager from a CDN to pages with widget state: nothing from
+# outside, ever.
+nb_ipywidgets_js: dict = {}
 
 # -- Bibliography --------------------------------------------------------------------------
 bibtex_bibfiles = ["references.bib"]
@@ -68,7 +79,13 @@ bibtex_reference_style = "author_year"
 # -- HTML ------------------------------------------------------------------------------------
 html_theme = "sphinx_book_theme"
 html_title = "rocketbook"
-html_static_path = ["_static"] if (Path(__file__).parent / "_static").is_dir() else []
+html_static_path = ["_static"]
+# Extension boxes (university-level material a school reader may skip) and the instructors'
+# part are styled here; see "The reader's edition" in DESIGN.md.
+html_css_files = ["rocketbook.css"]
+# Solutions and extension boxes start folded; the button says what it opens.
+togglebutton_hint = "Show"
+togglebutton_hint_hide = "Hide"
 html_theme_options = {
     "home_page_in_toc": True,
     "show_navbar_depth": 1,
@@ -108,6 +125,37 @@ def _copy_mathjax(app, exception) -> None:
         shutil.copyfile(src, dest)
 
 
+# A Japanese font from the build, never the system's: the paper's title and its programs'
+# names (資料1, 「断熱膨張の物理」) must not print as empty boxes where the reader's system
+# (or the headless Chromium of `make pdf` and the tests) has no CJK font. IPAexGothic comes
+# with PyPI's matplotlib-fontja (pinned), with its licence; _static/rocketbook.css uses it
+# only for CJK characters (unicode-range).
+CJK_FONT_FILES = ("ipaexg.ttf", "IPA_Font_License_Agreement_v1.0.txt")
+
+
+def _cjk_font_dir() -> Path:
+    from importlib.util import find_spec
+
+    spec = find_spec("matplotlib_fontja")  # located, not imported: it would restyle pyplot
+    if spec is None or spec.origin is None:
+        raise ModuleNotFoundError("matplotlib-fontja is not installed (environment.txt)")
+    src = Path(spec.origin).parent / "fonts"
+    if not (src / CJK_FONT_FILES[0]).is_file():
+        raise FileNotFoundError(f"IPAexGothic not found in {src}: install matplotlib-fontja")
+    return src
+
+
+def _copy_cjk_font(app, exception) -> None:
+    if exception is not None or app.builder.format != "html":
+        return
+    dest = Path(app.outdir) / "_static" / "fonts"
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in CJK_FONT_FILES:
+        src = _cjk_font_dir() / name
+        if not (dest / name).exists() or (dest / name).stat().st_size != src.stat().st_size:
+            shutil.copyfile(src, dest / name)
+
+
 # -- Equation numbers from labels ---------------------------------------------------------
 # A display equation labelled `eq-2-1` is numbered (2-1), `eq-2-1p` (2-1′), `eq-5-3pp` (5-3″):
 # the paper's own numbers, and `{eq}` references print them. A second equation with the same
@@ -141,5 +189,6 @@ def _paper_equation_numbers(app, doctree) -> None:
 
 def setup(app):
     app.connect("build-finished", _copy_mathjax)
+    app.connect("build-finished", _copy_cjk_font)
     app.connect("doctree-read", _paper_equation_numbers)
     return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -52,14 +52,6 @@ P_star = sp.Symbol("P_*", positive=True)          # critical pressure [Pa]
 rho_star = sp.Symbol("rho_*", positive=True)      # critical density [kg/m^3]
 j = sp.Symbol("j", positive=True)                 # mass flux per unit area rho*v [kg/(m^2 s)]
 
-# --- the thrust stand (chapter 13, beyond the paper) ---------------------------------------
-tau = sp.Symbol("tau", positive=True)             # time constant of the stand's response [s]
-Delta_t = sp.Symbol("Delta_t", positive=True)     # sample interval of a record [s]
-y_r = sp.Symbol("y_r", real=True)                 # the stand's reading [N]
-W_l = sp.Symbol("W_l", real=True)                 # weight of the water that has left [N]
-
-__all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)]
-
 # --- appended for the gas rocket's flight (chapters 4-5) ----------------------------------
 rho_0 = sp.Symbol("rho_0", positive=True)         # initial density of the vessel gas [kg/m^3]
 P_c = sp.Symbol("P_c", positive=True)             # vessel pressure where choking ends [Pa]
@@ -67,14 +59,6 @@ rho_c = sp.Symbol("rho_c", positive=True)         # vessel density where choking
 rho_b = sp.Symbol("rho_b", positive=True)         # vessel density at the end of thrust [kg/m^3]
 F = sp.Symbol("F", real=True)                     # thrust [N]
 P_w = sp.Symbol("P_w", nonnegative=True)          # pressure charged with the exit work [Pa]
-
-# --- the thrust stand (chapter 13, beyond the paper) ---------------------------------------
-tau = sp.Symbol("tau", positive=True)             # time constant of the stand's response [s]
-Delta_t = sp.Symbol("Delta_t", positive=True)     # sample interval of a record [s]
-y_r = sp.Symbol("y_r", real=True)                 # the stand's reading [N]
-W_l = sp.Symbol("W_l", real=True)                 # weight of the water that has left [N]
-
-__all__ = [name for name, value in dict(globals()).items() if isinstance(value, sp.Symbol)]
 
 # --- the whole flight (chapters 8-12, beyond the paper) -----------------------------------
 C_D = sp.Symbol("C_D", positive=True)             # drag coefficient
