@@ -226,3 +226,32 @@ def test_index_over_file_url_typesets_math(built_html, browser):
                 _check_math(f"{p.name} (file://)", math)
                 assert math["containers"] > 0
                 break
+
+
+FONT_STATE_JS = """
+async () => {
+  await document.fonts.ready;
+  const faces = [...document.fonts].filter(f => f.family.replace(/"/g, '') === 'IPAexGothic');
+  return {declared: faces.length, loaded: faces.filter(f => f.status === 'loaded').length,
+          text: document.body.innerText.includes('断熱膨張')};
+}
+"""
+
+
+def test_japanese_text_uses_the_books_own_font(built_html, server, browser):
+    """The preface quotes the paper's title in Japanese: the browser loads IPAexGothic from
+    the build (conf.py, _static/rocketbook.css), not a system font that may be missing (it
+    was: the headless Chromium here drew empty boxes)."""
+    context = browser.new_context()
+    page = context.new_page()
+    fonts = []
+    page.on("requestfinished", lambda r: fonts.append(r.url) if r.url.endswith(".ttf") else None)
+    try:
+        page.goto(f"{server}/index.html", wait_until="load", timeout=60_000)
+        state = page.evaluate(FONT_STATE_JS)
+    finally:
+        context.close()
+    assert state["text"], "the preface no longer quotes the paper's Japanese title"
+    assert state["declared"] >= 1, "no @font-face for IPAexGothic on the page"
+    assert state["loaded"] >= 1, f"IPAexGothic declared but not loaded: {state}"
+    assert any(u.endswith("/_static/fonts/ipaexg.ttf") for u in fonts), fonts
