@@ -83,7 +83,7 @@ html_static_path = ["_static"]
 # Extension boxes (university-level material a school reader may skip) and the instructors'
 # part are styled here; see "The reader's edition" in DESIGN.md.
 html_css_files = ["rocketbook.css"]
-# Solutions and extension boxes start folded; the button says what it opens.
+# Solutions start folded (`:class: dropdown`); the button says what it opens.
 togglebutton_hint = "Show"
 togglebutton_hint_hide = "Hide"
 html_theme_options = {

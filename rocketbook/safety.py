@@ -55,7 +55,7 @@ def pressure_warning(pressures, what: str = "This page's pressure") -> str:
         where = (f"below the paper's {low:.0f}–{high:.0f} atm bursting limit but above this "
                  f"book's safe launch pressure of {SAFE_PRESSURE / ATM:.1f} atm, a factor "
                  f"{SAFETY_FACTOR:g} below it")
-    return (":::{warning} Above the safe limit for a real bottle\n"
+    return (":::{admonition} Above the safe limit for a real bottle\n:class: warning\n\n"
             f"{what} reaches {highest / ATM:.1f} atm (absolute), {where}. The numbers "
             "here are physics, not a launch plan: never pressurise a bottle this far. "
             f"A class launches at {SAFE_PRESSURE / ATM:.1f} atm or less; see "

@@ -187,7 +187,7 @@ def _parameters(nb) -> dict:
     return namespace
 
 
-_PRESSURE_NAME = re.compile(r"^p0|^p_max|pressure", re.I)
+_PRESSURE_NAME = re.compile(r"^p0|^p_max|pressure|gauge", re.I)
 
 
 def _pressures(namespace: dict) -> list[float]:
@@ -238,7 +238,8 @@ def test_the_safe_limit_and_its_warning():
     assert low < high and safety.SAFE_PRESSURE < low
     assert safety.pressure_warning([2e5, safety.SAFE_PRESSURE]) == ""
     below = safety.pressure_warning(safety.SAFE_PRESSURE * 1.01, "p0")
-    assert below.startswith(":::{warning}") and "p0 reaches" in below and "burst" in below
+    assert below.startswith(":::{admonition} Above the safe limit") and ":class: warning" in below
+    assert "p0 reaches" in below and "burst" in below
     assert "inside or above" not in below
     assert "inside or above" in safety.pressure_warning([2e5, low], "the sweep")
     assert safety.above_safe_limit([1e5, 8e5]) and not safety.above_safe_limit(3e5)
