@@ -187,8 +187,30 @@ def _paper_equation_numbers(app, doctree) -> None:
             objects[label] = (docname, number)
 
 
+# -- Exercise numbers by chapter ---------------------------------------------------------
+# sphinx-exercise numbers exercises through the whole book ("Exercise 52" in chapter 16).
+# A class works one chapter at a time: number them per chapter, "Exercise 16.2", taking the
+# chapter's number from its file name (16-launch-day); pages without one keep 1, 2, ...
+_CHAPTER = re.compile(r"^(\d+)-")
+
+
+def _exercise_numbers_per_chapter(app, env):
+    for docname, types in env.toc_fignumbers.items():
+        numbers = types.get("exercise")
+        if not numbers:
+            continue
+        chapter = _CHAPTER.match(docname)
+        ordered = sorted(numbers, key=numbers.get)
+        types["exercise"] = {
+            node_id: (int(chapter.group(1)), k) if chapter else (k,)
+            for k, node_id in enumerate(ordered, 1)}
+    return []
+
+
 def setup(app):
     app.connect("build-finished", _copy_mathjax)
     app.connect("build-finished", _copy_cjk_font)
     app.connect("doctree-read", _paper_equation_numbers)
+    # after Sphinx's own figure numbering (the toctree collector, priority 500)
+    app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)
     return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -1,6 +1,6 @@
 """The reader's edition (DESIGN.md; issue 10): what a class needs from every chapter page.
 
-- Every main chapter (not the instructors' part, not the lab) has at least three exercises of
+- Every chapter outside the instructors' part (the lab included) has at least three exercises of
   at least three kinds, each with a folded solution, and closes with a summary.
 - Plumbing cells (glue lists, table formatters, HTML helpers) are hidden, so a page shows the
   physics, the results and the figures; cells that assert a derivation stay visible.
@@ -61,7 +61,7 @@ def _instructors_entries() -> list[str]:
 
 
 INSTRUCTORS = [p for p in NOTEBOOKS if _matches(p, _instructors_entries())]
-MAIN = [p for p in NOTEBOOKS if p not in INSTRUCTORS and p.stem != LAB]
+MAIN = [p for p in NOTEBOOKS if p not in INSTRUCTORS]
 
 
 def _ids(paths):
