@@ -207,7 +207,22 @@ def _exercise_numbers_per_chapter(app, env):
     return []
 
 
+# -- The single-page build of `make pdf` -------------------------------------------------
+# Sphinx looks up node visitors by the builder's name before its format: once
+# sphinx-exercise and sphinx-design register visitors for "singlehtml", the visitors the
+# other extensions registered for "html" only (MyST-NB's hidden code cells) are not found
+# there and the build stops. Give "singlehtml" every "html" visitor it lacks.
+def _singlehtml_visitors(app) -> None:
+    handlers = app.registry.translation_handlers
+    single = handlers.get("singlehtml")
+    if single is None:
+        return
+    for node, visitors in handlers.get("html", {}).items():
+        single.setdefault(node, visitors)
+
+
 def setup(app):
+    app.connect("builder-inited", _singlehtml_visitors)
     app.connect("build-finished", _copy_mathjax)
     app.connect("build-finished", _copy_cjk_font)
     app.connect("doctree-read", _paper_equation_numbers)
