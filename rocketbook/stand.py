@@ -229,17 +229,16 @@ def standard_rocket(gauge_pressure=None, water_mass=None, ambient_pressure=None,
     throat as the nozzle), with ``STAND_PHYSICS`` on unless ``options`` say otherwise; any
     argument left None takes its ``STANDARD_TEST`` value.  The gauge reads the pressure
     above the ambient one: p0 = ambient + gauge."""
-    from .water import WaterRocket
+    from .water import WaterRocket, bottle_geometry
 
     given = dict(gauge_pressure=gauge_pressure, water_mass=water_mass,
                  ambient_pressure=ambient_pressure, bottle_volume=bottle_volume,
                  bottle_diameter=bottle_diameter, throat_diameter=throat_diameter, T0=T0)
     c = {k: STANDARD_TEST[k] if v is None else v for k, v in given.items()}
-    area = np.pi * c["bottle_diameter"] ** 2 / 4
     rocket = WaterRocket(p0=c["ambient_pressure"] + c["gauge_pressure"],
                          p_atm=c["ambient_pressure"], T0=c["T0"],
-                         bottle_area=area, length=c["bottle_volume"] / area,
-                         nozzle_area=np.pi * c["throat_diameter"] ** 2 / 4,
+                         **bottle_geometry(c["bottle_volume"], c["bottle_diameter"],
+                                           c["throat_diameter"]),
                          **{**STAND_PHYSICS, **options})
     # the fill from the water's mass at the rocket's own water density
     return dataclasses.replace(rocket, fill=c["water_mass"] / rocket.rho / c["bottle_volume"])

@@ -88,6 +88,28 @@ def validate(p: dict) -> dict:
     return q
 
 
+def bottle_geometry(volume: float, diameter: float, throat_diameter: float,
+                    discharge_coefficient: float = 1.0) -> dict:
+    """``WaterRocket``'s geometry for a real bottle: the paper's cylinder (Fig. 1) of the
+    bottle's volume and diameter, ``bottle_area`` S₁ and ``length`` L, and a nozzle whose
+    effective area S is ``discharge_coefficient`` times the bore's (the paper takes half).
+    Used by the chapters that fly a real 2 L bottle (7, 12, 16) and ``stand.standard_rocket``."""
+    given = dict(volume=volume, diameter=diameter, throat_diameter=throat_diameter,
+                 discharge_coefficient=discharge_coefficient)
+    for name, value in given.items():
+        if not (np.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a positive number, got {value!r}")
+    if discharge_coefficient > 1:
+        raise ValueError("discharge_coefficient must be in (0, 1], got "
+                         f"{discharge_coefficient!r}")
+    if throat_diameter >= diameter:
+        raise ValueError(f"throat_diameter ({throat_diameter!r} m) must be below the "
+                         f"bottle's diameter ({diameter!r} m)")
+    area = np.pi * diameter**2 / 4
+    return dict(bottle_area=area, length=volume / area,
+                nozzle_area=discharge_coefficient * np.pi * throat_diameter**2 / 4)
+
+
 @dataclass(frozen=True)
 class WaterRocket(Model):
     """A bottle of air and water; defaults are the paper's (資料1), SI units, 1 atm = 1e5 Pa.

@@ -1,4 +1,5 @@
 """The water rocket: the paper's numbers, closed forms, conservation, accuracy, bad input."""
+import math
 import numpy as np
 import pytest
 from scipy.integrate import simpson
@@ -253,3 +254,21 @@ def test_error_message_states_the_valid_range():
         rb.WaterRocket(fill=1.5)
     with pytest.raises(ValueError, match=r"nozzle_area.*bottle_area"):
         rb.WaterRocket(nozzle_area=0.01)
+
+
+def test_bottle_geometry_is_a_cylinder_of_the_bottles_volume():
+    from rocketbook.water import bottle_geometry
+
+    g = bottle_geometry(0.002, 0.105, 0.021, 0.8)
+    assert g["bottle_area"] * g["length"] == pytest.approx(0.002, rel=1e-14)
+    assert g["bottle_area"] == pytest.approx(math.pi * 0.0525**2, rel=1e-14)
+    assert g["nozzle_area"] == pytest.approx(0.8 * math.pi * 0.0105**2, rel=1e-14)
+    rocket = rb.WaterRocket(p0=3e5, **g)
+    assert rocket.nozzle_area < rocket.bottle_area
+    for bad, name in (((0.0, 0.1, 0.02), "volume"), ((0.002, -1, 0.02), "diameter"),
+                      ((0.002, 0.1, float("nan")), "throat_diameter"),
+                      ((0.002, 0.1, 0.2), "throat_diameter")):
+        with pytest.raises(ValueError, match=name):
+            bottle_geometry(*bad)
+    with pytest.raises(ValueError, match="discharge_coefficient"):
+        bottle_geometry(0.002, 0.1, 0.02, 1.5)
