@@ -236,6 +236,7 @@ def test_pressures_above_the_safe_limit_are_flagged(path):
 def test_the_safe_limit_and_its_warning():
     low, high = safety.BURST_PRESSURE_RANGE
     assert low < high and safety.SAFE_PRESSURE < low
+    assert safety.SAFE_GAUGE_PRESSURE == safety.SAFE_PRESSURE - safety.ATM
     assert safety.pressure_warning([2e5, safety.SAFE_PRESSURE]) == ""
     below = safety.pressure_warning(safety.SAFE_PRESSURE * 1.01, "p0")
     assert below.startswith(":::{admonition} Above the safe limit") and ":class: warning" in below
@@ -243,9 +244,18 @@ def test_the_safe_limit_and_its_warning():
     assert "inside or above" not in below
     assert "inside or above" in safety.pressure_warning([2e5, low], "the sweep")
     assert safety.above_safe_limit([1e5, 8e5]) and not safety.above_safe_limit(3e5)
+    # the wall carries the gauge pressure: less air outside is no allowance
+    mountain = 0.8e5
+    assert safety.above_safe_limit(safety.SAFE_PRESSURE - 0.1e5, p_atm=mountain)
+    assert not safety.above_safe_limit(mountain + safety.SAFE_GAUGE_PRESSURE, p_atm=mountain)
+    pair = safety.pressure_warning([3.5e5, 4.0e5], p_atm=[0.4e5, 1e5])
+    assert "3.5 atm (absolute), 3.1 atm above" in pair
     for bad in ([], [float("nan")], [2e5, float("inf")]):
         with pytest.raises(ValueError, match="pressures"):
             safety.pressure_warning(bad)
+    for bad in (-1.0, [1e5, 1e5, 1e5], float("nan")):
+        with pytest.raises(ValueError, match="p_atm"):
+            safety.pressure_warning([2e5, 3e5], p_atm=bad)
 
 
 def test_the_gas_chapters_mark_their_extensions():
