@@ -61,7 +61,7 @@ class _Canvas:
         body = r",\ ".join(tex(s) for s in symbols)
         self.labels.extend(tex(s) for s in symbols)
         shown = (f"${body}$" if body else "") + (f" {text}" if text else "")
-        kw.setdefault("fontsize", 13 if body else 11)
+        kw.setdefault("fontsize", 15 if body else 11)
         kw.setdefault("ha", "center")
         kw.setdefault("va", "center")
         with plt.rc_context(STYLE):
@@ -70,7 +70,7 @@ class _Canvas:
     def formula(self, x, y, template: str, *symbols, **kw):
         """Write a formula: ``template`` with one ``{}`` per symbol, e.g. ``"{} {} {}^2"``."""
         self.labels.extend(tex(s) for s in symbols)
-        kw.setdefault("fontsize", 13)
+        kw.setdefault("fontsize", 15)
         kw.setdefault("ha", "center")
         kw.setdefault("va", "center")
         with plt.rc_context(STYLE):
@@ -175,7 +175,7 @@ def stream_tube() -> Schematic:
     c.label(0.4, -2.45, r"\rho_A", "E_A", ha="left")
     c.label(7.3, -1.95, "S_B", "v_B", "P_B", ha="left")
     c.label(7.3, -2.45, r"\rho_B", "E_B", ha="left")
-    c.formula(5.0, 0.0, r"m = \rho_A S_A v_A = \rho_B S_B v_B", fontsize=10)
+    c.formula(5.0, 0.0, r"m = \rho_A S_A v_A = \rho_B S_B v_B", fontsize=13)
     return c.done()
 
 
@@ -193,8 +193,8 @@ def gas_vessel() -> Schematic:
     c.label(6.0, 3.0, sym.S, text="(nozzle)")
     c.arrow((6.1, 2.1), (8.4, 2.1), color=FLOW, width=2.4)
     c.label(7.3, 2.6, sym.v)
-    c.label(7.4, 1.2, sym.P_e, sym.rho_e, sym.T_e, fontsize=11)
-    c.label(7.4, 0.5, text="(the paper's P′, ρ′, T′)", fontsize=9)
+    c.label(7.4, 1.2, sym.P_e, sym.rho_e, sym.T_e, fontsize=14)
+    c.label(7.4, 0.45, text="(the paper's P′, ρ′, T′)", fontsize=11)
     c.label(8.6, 4.2, sym.P_A, text="outside")
     return c.done()
 
@@ -223,17 +223,17 @@ def flight_phases(angle_deg: float = 60.0) -> Schematic:
     c.ax.plot(rise[:, 0], rise[:, 1], color=WALL, lw=1.8)
     c.ax.plot(fall[:, 0], fall[:, 1], color=WALL, lw=1.8, ls="--")
     c.label(*(0.4 * d + [-0.35, 0.1]), sym.L_t, text="launch tube", ha="right",
-            fontsize=10)
-    c.label(*(1.5 * d + [-0.35, 0.1]), text="water jet", ha="right", fontsize=10)
-    c.label(*(2.55 * d + [-0.35, 0.1]), text="air pulse", ha="right", fontsize=10)
-    c.label(5.0, 5.5, text="coast with drag", fontsize=10, rotation=28)
+            fontsize=12)
+    c.label(*(1.5 * d + [-0.35, 0.1]), text="water jet", ha="right", fontsize=11)
+    c.label(*(2.55 * d + [-0.35, 0.1]), text="air pulse", ha="right", fontsize=11)
+    c.label(5.0, 5.5, text="coast with drag", fontsize=11, rotation=28)
     c.ax.plot(*apex, "o", color=WALL)
-    c.label(apex[0], apex[1] + 0.55, text="apex", fontsize=10)
+    c.label(apex[0], apex[1] + 0.55, text="apex", fontsize=11)
     c.ax.plot(*land, "o", color=WALL)
-    c.label(land[0], -0.75, text="landing", fontsize=10)
-    c.label(12.2, 3.8, text="fall", ha="left", fontsize=10)
+    c.label(land[0] + 0.25, 0.45, text="landing", ha="left", fontsize=11)
+    c.label(12.2, 3.8, text="fall", ha="left", fontsize=11)
     c.arrow((0.0, -0.55), (land[0], -0.55), color=WALL, width=0.8, style="<|-|>")
-    c.label(6.0, -0.95, text="downrange", fontsize=10)
+    c.label(6.0, -0.95, text="downrange", fontsize=11)
     c.arrow((14.6, 0.0), (14.6, apex[1]), color=WALL, width=0.8, style="<|-|>")
     c.label(14.9, apex[1] / 2, sym.X, ha="left")
     arc = np.linspace(0, th, 30)
@@ -265,12 +265,12 @@ def forces_in_flight(angle_deg: float = 55.0) -> Schematic:
     c.label(*(1.05 * d + 0.95 * nrm), sym.V)
     c.arrow(tuple(-1.3 * d), tuple(-2.7 * d), color=ARROW, width=2.2)
     c.label(*(-2.75 * d + 0.55 * nrm), sym.D, text="drag")
-    c.formula(*(-2.6 * d - 1.05 * nrm), r"{} = \frac{{1}}{{2}} {} {} {} {}^2", sym.D,
-              sym.rho_a, sym.C_D, sym.A, sym.V, fontsize=10)
+    c.formula(*(-2.4 * d - 1.35 * nrm), r"{} = \frac{{1}}{{2}} {} {} {} {}^2", sym.D,
+              sym.rho_a, sym.C_D, sym.A, sym.V, fontsize=13)
     c.arrow((0.0, 0.0), (0.0, -2.2), color=ARROW, width=2.2)
     c.formula(0.35, -2.3, "{} {}", sym.M, sym.g, ha="left")
-    c.label(-3.3, 3.6, text="off the rail:\nthrust and drag\nalong the velocity",
-            ha="left", va="top", fontsize=9)
+    c.label(-3.5, 3.8, text="off the rail:\nthrust and drag\nalong the velocity",
+            ha="left", va="top", fontsize=11)
     return c.done()
 
 

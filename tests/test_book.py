@@ -166,3 +166,36 @@ def test_mathjax_is_served_from_the_build(built_html):
             target = (page.parent / unquote(urlsplit(src).path)).resolve()
             assert target.is_file(), f"{page.name}: MathJax {src} missing from the build"
     assert pages_with_math or not chapter_notebooks(BOOK_DIR), "no page has any math"
+
+
+def _drawn_figures(cell) -> int:
+    """Images a cell shows on the page (glued values are shown by their glue figure)."""
+    return sum(1 for out in cell.get("outputs", [])
+               if out.get("output_type") in ("display_data", "execute_result")
+               and "scrapbook" not in out.get("metadata", {})
+               and {"image/png", "image/svg+xml", "image/jpeg"} & set(out.get("data", {})))
+
+
+def test_every_figure_has_a_caption(built_html):
+    """A student reads a figure by its caption: every image a chapter's cell shows carries
+    one (MyST-NB's `mystnb.figure` cell metadata), and a captioned cell shows one image."""
+    import nbformat
+
+    executed = built_html.html.parent / "jupyter_execute"
+    notebooks = sorted(executed.glob("*.ipynb"))
+    assert notebooks, f"no executed notebooks in {executed}"
+    missing, crowded = [], []
+    for path in notebooks:
+        nb = nbformat.read(path, as_version=4)
+        for i, cell in enumerate(nb.cells):
+            tags = set(cell.metadata.get("tags", []))
+            if cell.cell_type != "code" or tags & {"remove-output", "remove-cell"}:
+                continue
+            n = _drawn_figures(cell)
+            figure = cell.metadata.get("mystnb", {}).get("figure", {})
+            if n and not figure.get("caption"):
+                missing.append(f"{path.stem} cell {i}")
+            if n > 1 and figure:
+                crowded.append(f"{path.stem} cell {i} ({n} images)")
+    assert not missing, f"figures without a caption: {missing}"
+    assert not crowded, f"captioned cells showing more than one image: {crowded}"
