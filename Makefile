@@ -15,12 +15,13 @@ export PYTHONHASHSEED := 0
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
-.PHONY: all venv book pdf test fuzz lab codegen bench clean help
+.PHONY: all venv book book-ja pdf test fuzz lab codegen bench clean help
 
 all: book
 
 help:
 	@echo "make book     build the HTML book (book/_build/html/index.html)"
+	@echo "make book-ja  the Japanese edition (book/_build/html-ja/index.html)"
 	@echo "make pdf      the whole book as one PDF (book/_build/rocketbook.pdf)"
 	@echo "make test     run tests/ and every book/*.ipynb under nbval"
 	@echo "make lab      JupyterLab on book/ (edit a chapter's parameters cell, rerun)"
@@ -46,6 +47,17 @@ book: $(STAMP)
 	$(PY) -m sphinx -W --keep-going -b html book book/_build/html
 	@echo
 	@echo "The book is built. Open: $(CURDIR)/book/_build/html/index.html"
+
+# The Japanese edition (Sphinx's i18n): extract every message of the English book, bring the
+# catalogues book/locales/ja/LC_MESSAGES/*.po up to date (new messages empty, changed ones
+# fuzzy: a translator's work list), then build with language=ja into its own directory.
+# Untranslated or fuzzy messages fall back to English; the English build is untouched.
+book-ja: $(STAMP)
+	$(PY) -m sphinx -W --keep-going -b gettext book book/_build/gettext
+	$(VENV)/bin/sphinx-intl update -p book/_build/gettext -l ja -d book/locales --line-width -1
+	$(PY) -m sphinx -W --keep-going -b html -D language=ja book book/_build/html-ja
+	@echo
+	@echo "The Japanese edition is built. Open: $(CURDIR)/book/_build/html-ja/index.html"
 
 # One PDF for printing: Sphinx's single-page HTML, printed by headless Chromium (Debian's
 # /usr/bin/chromium, as the browser tests use); math typeset by the build's own MathJax.

@@ -207,6 +207,31 @@ def _exercise_numbers_per_chapter(app, env):
     return []
 
 
+# -- The Japanese edition (`make book-ja`; DESIGN.md, "The reader's edition") ------------
+# Sphinx's own i18n: `sphinx -b gettext`, sphinx-intl catalogues in locales/ja/LC_MESSAGES/
+# (one per page), then the HTML build with `-D language=ja`. Untranslated text falls back
+# to English, so the edition never breaks the book.
+locale_dirs = ["locales"]
+gettext_compact = False
+gettext_uuid = False
+gettext_location = False       # no line numbers in the catalogues: clean diffs
+gettext_last_translator = "rocketbook authors"
+
+
+def _untranslatable(app, doctree) -> None:
+    """What a translator must not translate: what the cells compute (outputs, whose numbers
+    follow the parameters and would make the catalogues drift with every edit) and the
+    mathematics (the same in every language)."""
+    from docutils import nodes
+
+    for node in doctree.findall(nodes.math_block):
+        node["translatable"] = False
+    for box in doctree.findall(nodes.container):
+        if "cell_output" in box.get("classes", []):
+            for node in box.findall(nodes.TextElement):
+                node["translatable"] = False
+
+
 # -- The single-page build of `make pdf` -------------------------------------------------
 # Sphinx looks up node visitors by the builder's name before its format: once
 # sphinx-exercise and sphinx-design register visitors for "singlehtml", the visitors the
@@ -226,6 +251,7 @@ def setup(app):
     app.connect("build-finished", _copy_mathjax)
     app.connect("build-finished", _copy_cjk_font)
     app.connect("doctree-read", _paper_equation_numbers)
+    app.connect("doctree-read", _untranslatable)
     # after Sphinx's own figure numbering (the toctree collector, priority 500)
     app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)
     return {"parallel_read_safe": False, "parallel_write_safe": True}

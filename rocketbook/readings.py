@@ -84,22 +84,30 @@ def agreement(readings: dict, values: dict) -> tuple[int, int, list]:
     return len(judged) - len(differing), len(judged), differing
 
 
+def markdown_escaped(text: str) -> str:
+    """``text`` shown as written in a Markdown table cell: the paper's "300[K](27℃)" is
+    not a link, nor "*" emphasis, nor "|" a new cell."""
+    return "".join("\\" + ch if ch in "\\`*_[]<|" else ch for ch in text)
+
+
 def markdown_table(readings: dict, columns: dict, kind: str | None = None,
                    extra: dict | None = None) -> str:
-    """A Markdown table: reading, source, paper, then one value and one verdict column per
-    entry of ``columns`` (name -> values dict), and a column per entry of ``extra`` (name ->
+    """A Markdown table: reading, source, paper, the paper's own words (its Japanese
+    sentence, ``Reading.quote``), then one value and one verdict column per entry of
+    ``columns`` (name -> values dict), and a column per entry of ``extra`` (name ->
     {key: text}).  ``kind`` keeps only the predictions or only the inputs echoed back."""
     if kind is not None:
         readings = of_kind(readings, kind)
     extra = extra or {}
-    head = ["reading", "source", "paper"]
+    head = ["reading", "source", "paper", "the paper's words"]
     for name in columns:
         head += [name, "verdict"]
     head += list(extra)
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     judged = {name: verdicts(readings, vals) for name, vals in columns.items()}
     for key, r in readings.items():
-        row = [key.replace("_", " "), r.source, f"{r.value:g} {r.unit}".strip()]
+        row = [key.replace("_", " "), r.source, f"{r.value:g} {r.unit}".strip(),
+               markdown_escaped(r.quote) or "—"]
         for name in columns:
             _, value, diff, verdict = judged[name][key]
             row += [f"{value:.4g} ({diff:+.2g})", verdict]
