@@ -66,7 +66,7 @@ def chapter_notebooks(book_dir: Path = BOOK_DIR) -> list[Path]:
     return sorted(book_dir.glob("*.ipynb"))
 
 
-BOOK_TEST_FILES = ("test_book.py", "test_browser.py", "test_pdf.py")
+BOOK_TEST_FILES = ("test_book.py", "test_browser.py", "test_pdf.py", "test_japanese.py")
 
 
 @pytest.hookimpl(optionalhook=True)
