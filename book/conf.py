@@ -221,7 +221,7 @@ gettext_last_translator = "rocketbook authors"
 def _untranslatable(app, doctree) -> None:
     """What a translator must not translate: what the cells compute (outputs, whose numbers
     follow the parameters and would make the catalogues drift with every edit) and the
-    mathematics (the same in every language)."""
+    mathematics (the same in every language). A figure's caption is text, kept."""
     from docutils import nodes
 
     for node in doctree.findall(nodes.math_block):
@@ -229,7 +229,96 @@ def _untranslatable(app, doctree) -> None:
     for box in doctree.findall(nodes.container):
         if "cell_output" in box.get("classes", []):
             for node in box.findall(nodes.TextElement):
-                node["translatable"] = False
+                if not isinstance(node, nodes.caption):
+                    node["translatable"] = False
+
+
+def _exercise_title_transform():
+    """sphinx-exercise builds an exercise's title ("Estimate: how fast is the jet?") from the
+    directive's argument with no source, so Sphinx would neither extract nor translate it:
+    give it its MyST source back, before the Locale transform (priority 20)."""
+    from docutils import nodes
+    from sphinx.transforms import SphinxTransform
+    from sphinx_exercise.nodes import exercise_subtitle
+
+    def myst(node) -> str:
+        out = []
+        for child in node.children:
+            if isinstance(child, nodes.math):
+                out.append(f"${child.astext()}$")
+            elif isinstance(child, nodes.literal):
+                out.append(f"`{child.astext()}`")
+            elif isinstance(child, nodes.Text):
+                out.append(child.astext())
+            else:
+                out.append(myst(child))
+        return "".join(out)
+
+    def give_source(document) -> None:
+        from sphinx_exercise.nodes import exercise_title
+
+        for node in document.findall(exercise_title):
+            node["translatable"] = False      # "Exercise 1.1" + the subtitle: not a message
+        for node in document.findall(exercise_subtitle):
+            node.rawsource = myst(node)
+            node.source = node.source or document.get("source")
+            node.line = node.line or 1
+
+    class ExerciseTitleSource(SphinxTransform):
+        default_priority = 10
+
+        def apply(self, **kwargs) -> None:
+            give_source(self.document)
+            # kept with the pickled doctree, for the gettext builder (below)
+            self.document["rocketbook_exercise_titles"] = [
+                node.rawsource for node in self.document.findall(exercise_subtitle)]
+
+    def resolved(app, doctree, docname) -> None:
+        """sphinx-exercise splices the titles into plain ones after reading, where the
+        gettext builder would find no source: add them to the page's catalogue here."""
+        if app.builder.name != "gettext":
+            return
+        from sphinx.builders.gettext import MsgOrigin
+        from sphinx.util.i18n import docname_to_domain
+
+        catalog = app.builder.catalogs[docname_to_domain(docname,
+                                                         app.config.gettext_compact)]
+        for msg in doctree.get("rocketbook_exercise_titles", []):
+            catalog.add(msg, MsgOrigin(doctree.get("source", docname), 1))
+
+    ExerciseTitleSource.resolved = staticmethod(resolved)
+
+    return ExerciseTitleSource
+
+
+# Sphinx parses each translated paragraph (a catalogue's msgstr) as a document of its own,
+# after MyST-NB has dropped the notebook's renderer, so a {glue:text} of a translation would
+# find no glue data and print nothing (and warn). There, a local glue role becomes a
+# reference to the same page, `/<page>.ipynb::key`, which MyST-NB resolves later from the
+# page's stored glue data: the number is the English page's, computed, in both editions.
+def _glue_in_translations() -> None:
+    import os
+
+    from myst_nb.ext.glue import roles
+
+    def same_page(cls):
+        run = cls.run
+
+        def run_here(self):
+            if "nb_renderer" not in self.document and "::" not in self.text:
+                env = self.document.settings.env
+                text = self.text
+                if cls is roles.PasteTextRole and ":" not in text:
+                    text += ":s"     # or "page::key" would split as page: + format "key"
+                page = os.path.relpath(env.doc2path(env.docname), env.srcdir)
+                self.text = f"/{page}::{text}"
+            return run(self)
+
+        cls.run = run_here
+
+    for name in ("PasteRoleAny", "PasteTextRole", "PasteMarkdownRole"):
+        if hasattr(roles, name):
+            same_page(getattr(roles, name))
 
 
 # -- The single-page build of `make pdf` -------------------------------------------------
@@ -252,6 +341,10 @@ def setup(app):
     app.connect("build-finished", _copy_cjk_font)
     app.connect("doctree-read", _paper_equation_numbers)
     app.connect("doctree-read", _untranslatable)
+    _glue_in_translations()
+    exercise_titles = _exercise_title_transform()
+    app.add_transform(exercise_titles)
+    app.connect("doctree-resolved", exercise_titles.resolved)
     # after Sphinx's own figure numbering (the toctree collector, priority 500)
     app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)
     return {"parallel_read_safe": False, "parallel_write_safe": True}
