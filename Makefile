@@ -52,8 +52,10 @@ book: $(STAMP)
 # catalogues book/locales/ja/LC_MESSAGES/*.po up to date (new messages empty, changed ones
 # fuzzy: a translator's work list), then build with language=ja into its own directory.
 # Untranslated or fuzzy messages fall back to English; the English build is untouched.
+# (-E: the messages are read afresh every time, or a stale environment would drop
+# messages from the templates and sphinx-intl would mark their translations obsolete.)
 book-ja: $(STAMP)
-	$(PY) -m sphinx -W --keep-going -b gettext book book/_build/gettext
+	$(PY) -m sphinx -W --keep-going -E -b gettext book book/_build/gettext
 	$(VENV)/bin/sphinx-intl update -p book/_build/gettext -l ja -d book/locales --line-width -1
 	$(PY) -m sphinx -W --keep-going -b html -D language=ja book book/_build/html-ja
 	@echo

@@ -218,6 +218,44 @@ gettext_location = False       # no line numbers in the catalogues: clean diffs
 gettext_last_translator = "rocketbook authors"
 
 
+def _heading_slugs_transforms():
+    """MyST keeps a page's heading anchors ("#the-water-rocket-3") in the environment, and
+    every translated title Sphinx parses on its own overwrites them with the anchors of that
+    one Japanese title. The sections keep their English ids; keep the map that finds them:
+    saved before the Locale transform (priority 20), restored after it."""
+    from sphinx.transforms import SphinxTransform
+
+    saved: dict = {}
+
+    class SaveHeadingSlugs(SphinxTransform):
+        default_priority = 19
+
+        def apply(self, **kwargs) -> None:
+            slugs = self.env.metadata.get(self.env.docname, {}).get("myst_slugs")
+            if slugs is not None:
+                saved[self.env.docname] = dict(slugs)
+
+    class RestoreHeadingSlugs(SphinxTransform):
+        default_priority = 21
+
+        def apply(self, **kwargs) -> None:
+            if self.env.docname in saved:
+                self.env.metadata[self.env.docname]["myst_slugs"] = saved.pop(
+                    self.env.docname)
+
+    return SaveHeadingSlugs, RestoreHeadingSlugs
+
+
+def _japanese_prompts(app, config) -> None:
+    """The fold buttons are configuration, not text of a page: in the Japanese edition
+    (`-D language=ja`, known only once the configuration is read) they speak Japanese."""
+    if config.language == "ja":
+        config.nb_code_prompt_show = "コードを表示"
+        config.nb_code_prompt_hide = "コードを隠す"
+        config.togglebutton_hint = "表示"
+        config.togglebutton_hint_hide = "隠す"
+
+
 def _untranslatable(app, doctree) -> None:
     """What a translator must not translate: what the cells compute (outputs, whose numbers
     follow the parameters and would make the catalogues drift with every edit) and the
@@ -288,6 +326,25 @@ def _exercise_title_transform():
 
     ExerciseTitleSource.resolved = staticmethod(resolved)
 
+    class TranslatedExerciseInRegistry(SphinxTransform):
+        """A solution's title repeats its exercise's, from the copy sphinx-exercise keeps
+        in its registry, made before the Locale transform: refresh that copy after it, so
+        the Japanese solution titles are the translated ones."""
+
+        default_priority = 30
+
+        def apply(self, **kwargs) -> None:
+            from sphinx_exercise.nodes import exercise_enumerable_node, exercise_node
+
+            registry = getattr(self.env, "sphinx_exercise_registry", {})
+            kinds = (exercise_enumerable_node, exercise_node)
+            for node in self.document.findall(lambda n: isinstance(n, kinds)):
+                entry = registry.get(node.get("label", ""))
+                if entry is not None and entry.get("docname") == self.env.docname:
+                    entry["node"] = node.deepcopy()
+
+    ExerciseTitleSource.registry_refresh = TranslatedExerciseInRegistry
+
     return ExerciseTitleSource
 
 
@@ -336,6 +393,7 @@ def _singlehtml_visitors(app) -> None:
 
 
 def setup(app):
+    app.connect("config-inited", _japanese_prompts, priority=100)  # before the extensions read them
     app.connect("builder-inited", _singlehtml_visitors)
     app.connect("build-finished", _copy_mathjax)
     app.connect("build-finished", _copy_cjk_font)
@@ -344,6 +402,9 @@ def setup(app):
     _glue_in_translations()
     exercise_titles = _exercise_title_transform()
     app.add_transform(exercise_titles)
+    app.add_transform(exercise_titles.registry_refresh)
+    for transform in _heading_slugs_transforms():
+        app.add_transform(transform)
     app.connect("doctree-resolved", exercise_titles.resolved)
     # after Sphinx's own figure numbering (the toctree collector, priority 500)
     app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)

@@ -59,7 +59,7 @@ def test_the_checker_finds_what_it_checks():
 def gettext_build(built_html):
     """The English text's messages now (after the English build, whose execution cache it
     shares: book/_build/.jupyter_cache)."""
-    proc = _sphinx("-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
+    proc = _sphinx("-E", "-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
     assert proc.returncode == 0, proc.stdout[-3000:]
     return BUILD / "gettext"
 
