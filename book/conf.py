@@ -259,15 +259,25 @@ def _japanese_prompts(app, config) -> None:
 def _untranslatable(app, doctree) -> None:
     """What a translator must not translate: what the cells compute (outputs, whose numbers
     follow the parameters and would make the catalogues drift with every edit) and the
-    mathematics (the same in every language). A figure's caption is text, kept."""
+    mathematics (the same in every language). A figure's caption is text, kept, and so is
+    the safety warning box."""
     from docutils import nodes
 
     for node in doctree.findall(nodes.math_block):
         node["translatable"] = False
+    def in_safety_warning(node) -> bool:
+        # rocketbook.safety's box: its numbers are rounded to 0.1 atm, stable, and a
+        # Japanese teacher must be able to read it
+        while node is not None:
+            if isinstance(node, nodes.admonition) and "warning" in node.get("classes", []):
+                return True
+            node = node.parent
+        return False
+
     for box in doctree.findall(nodes.container):
         if "cell_output" in box.get("classes", []):
             for node in box.findall(nodes.TextElement):
-                if not isinstance(node, nodes.caption):
+                if not isinstance(node, nodes.caption) and not in_safety_warning(node):
                     node["translatable"] = False
 
 

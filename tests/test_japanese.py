@@ -57,8 +57,9 @@ def test_the_checker_finds_what_it_checks():
 
 @pytest.fixture(scope="module")
 def gettext_build(built_html):
-    """The English text's messages now (after the English build, whose execution cache it
-    shares: book/_build/.jupyter_cache)."""
+    """The English text's messages now, read afresh (-E; after the English build, whose
+    execution cache it shares: book/_build/.jupyter_cache). The gettext builder cannot
+    share the HTML build's environment (Sphinx refuses: another versioning method)."""
     proc = _sphinx("-E", "-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
     assert proc.returncode == 0, proc.stdout[-3000:]
     return BUILD / "gettext"

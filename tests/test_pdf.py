@@ -17,14 +17,17 @@ CHROMIUM = Path(os.environ.get("ROCKETBOOK_CHROMIUM", "/usr/bin/chromium"))
 
 @pytest.fixture(scope="module")
 def pdf(built_html, tmp_path_factory):
-    """Exactly `make pdf`'s two steps (after the HTML build, so the execution cache is
-    warm): sphinx -b singlehtml, then tools/print_pdf.py."""
+    """Exactly `make pdf`'s two steps (after the HTML build, whose environment it reuses):
+    sphinx -b singlehtml, then tools/print_pdf.py."""
     if not CHROMIUM.exists():
         pytest.skip(f"chromium not found at {CHROMIUM}: .ci/run installs it with apt-get")
     single = BOOK_DIR / "_build" / "singlehtml"
     env = dict(os.environ, PYTHONHASHSEED="0")
+    # the HTML build's environment (-d): the pages are not read a second time
+    doctrees = built_html.html / ".doctrees"
     build = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b",
-                            "singlehtml", str(BOOK_DIR), str(single)], cwd=REPO_ROOT,
+                            "singlehtml", "-d", str(doctrees), str(BOOK_DIR), str(single)],
+                           cwd=REPO_ROOT,
                            env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     out = tmp_path_factory.mktemp("pdf") / "rocketbook.pdf"
