@@ -30,13 +30,18 @@ def _readings(readings):
 
 
 def _two_series(t, left, right, left_label, right_label, marks_left=(), marks_right=()):
-    """A time plot with a second y axis; ``marks_*`` are (t, value) readings of the paper."""
+    """A time plot with a second y axis; ``marks_*`` are (t, value) readings of the paper.
+
+    ``left_label`` and ``right_label`` are (legend entry, axis label) pairs: the
+    legend names the curve in words, the axis carries only its symbol and unit.
+    """
+    (left_legend, left_axis), (right_legend, right_axis) = left_label, right_label
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
-    ax.plot(t, left, color="C0", label=left_label.split(" [")[0])
-    ax.set(xlabel="t [s]", ylabel=left_label)
+    ax.plot(t, left, color="C0", label=left_legend)
+    ax.set(xlabel=r"$t$ [s]", ylabel=left_axis)
     tw = _twin(ax)
-    tw.plot(t, right, color="C3", label=right_label.split(" [")[0])
-    tw.set_ylabel(right_label)
+    tw.plot(t, right, color="C3", label=right_legend)
+    tw.set_ylabel(right_axis)
     for k, (tm, value) in enumerate(marks_left):
         _mark(ax, tm, value, "paper's readings" if k == 0 else None)
     for tm, value in marks_right:
@@ -57,15 +62,17 @@ def _start_end(flight, r, left, right, mark, scale_left=1.0, scale_right=1.0, of
 def fig3_exhaust_velocity_and_thrust(flight, readings=None, mark=True):
     """Fig. 3: jet speed v [m/s] and thrust ρSv² [N] against t."""
     ml, mr = _start_end(flight, _readings(readings), "exhaust_velocity", "thrust", mark)
-    return _two_series(flight.t, flight.exhaust_velocity, flight.thrust, "jet speed v [m/s]",
-                       "thrust F [N]", ml, mr)
+    return _two_series(flight.t, flight.exhaust_velocity, flight.thrust,
+                       ("jet speed v", r"$v$ [m/s]"), ("thrust F", r"$F$ [N]"),
+                       ml, mr)
 
 
 def fig4_mass_and_acceleration(flight, readings=None, mark=True):
     """Fig. 4: rocket mass M [kg] and acceleration dV/dt [m/s²] against t."""
     ml, mr = _start_end(flight, _readings(readings), "mass", "acceleration", mark)
-    return _two_series(flight.t, flight.mass, flight.acceleration, "mass M [kg]",
-                       "acceleration dV/dt [m/s²]", ml, mr)
+    return _two_series(flight.t, flight.mass, flight.acceleration,
+                       ("mass M", r"$M$ [kg]"),
+                       ("acceleration dV/dt", r"$dV/dt$ [m/s²]"), ml, mr)
 
 
 def fig5_pressure_and_temperature(flight, readings=None, mark=True):
@@ -74,7 +81,8 @@ def fig5_pressure_and_temperature(flight, readings=None, mark=True):
     ml = [(flight.burnout.t, r["pressure_end"].value / _paper.ATM)] if mark else ()
     mr = _start_end(flight, r, "temperature", "temperature", mark, offset_right=-273.0)[1]
     return _two_series(flight.t, flight.pressure / _paper.ATM, flight.temperature - 273.0,
-                       "pressure P [atm = 1e5 Pa]", "temperature T [°C]", ml, mr)
+                       ("pressure P", r"$P$ [atm = $10^5$ Pa]"),
+                       ("temperature T", r"$T$ [°C]"), ml, mr)
 
 
 def fig6_energy_rates(flight, readings=None, mark=True):
@@ -82,7 +90,7 @@ def fig6_energy_rates(flight, readings=None, mark=True):
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     ax.plot(flight.t, flight.kinetic_power, label="K, jet kinetic energy")
     ax.plot(flight.t, flight.work_power, label="W, work on the atmosphere")
-    ax.set(xlabel="t [s]", ylabel="rate [J/s]", ylim=(0, None))
+    ax.set(xlabel=r"$t$ [s]", ylabel=r"$K$, $W$ [J/s]", ylim=(0, None))
     if mark:
         ratio = _readings(readings)["kinetic_to_work_start"].value
         _mark(ax, 0, ratio * flight.work_power[0], "paper: K = W at the start")
@@ -96,10 +104,10 @@ def fig7_velocity_and_height(flight, readings=None, mark=True):
     t, h, v = flight.trajectory("apex")
     fig, ax = plt.subplots(figsize=(6.4, 3.6))
     ax.plot(t, v, color="C0", label="velocity V")
-    ax.set(xlabel="t [s]", ylabel="velocity V [m/s]")
+    ax.set(xlabel=r"$t$ [s]", ylabel=r"$V$ [m/s]")
     tw = _twin(ax)
     tw.plot(t, h, color="C3", label="height X")
-    tw.set_ylabel("height X [m]")
+    tw.set_ylabel(r"$X$ [m]")
     ax.axvline(flight.burnout.t, color="0.6", lw=0.8, ls="--")
     if mark:
         _mark(ax, flight.burnout.t, r["burnout_velocity"].value, "paper's readings")
@@ -125,7 +133,8 @@ def fig8_apex_against_fill(fills, pressures, heights, best=None, readings=None, 
                 ax.axvline(100 * r[key].value, color="k", lw=0.8, ls=":",
                            label="paper's best fractions" if first else None)
                 first = False
-    ax.set(xlabel="water fraction [%]", ylabel="apex height [m]", ylim=(0, None))
+    # the water fraction is the filled length over the bottle's, (L - x0)/L
+    ax.set(xlabel=r"$(L - x_0)/L$ [%]", ylabel=r"$X_\max$ [m]", ylim=(0, None))
     ax.legend()
     return fig
 

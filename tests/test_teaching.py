@@ -282,3 +282,26 @@ def test_code_fits_the_column(path):
             for line in c.source.splitlines() if len(line) > MAX_CODE_LINE]
     assert not long, (f"{path.name}: code lines over {MAX_CODE_LINE} characters "
                       f"(cell, length): {long[:10]}")
+
+
+_AXIS_LABEL = re.compile(
+    r"(?:set_xlabel|set_ylabel|xlabel|ylabel)\s*[=(]\s*(f?r?\"[^\"]*\"|f?r?'[^']*')")
+
+
+def _label_words(label: str) -> list[str]:
+    """English words left in an axis label once its formulas, units and format fields go."""
+    text = re.sub(r"\$[^$]*\$|\[[^\]]*\]|\{[^}]*\}|\\[a-zA-Z]+", " ", label)
+    return re.findall(r"[A-Za-z]{3,}", text)
+
+
+def test_axis_labels_are_symbols_and_units():
+    """Issue 11: axis labels stay symbols and SI units, readable in both editions (the
+    captions carry the words, and they are translated)."""
+    sources = [(p.name, "\n".join(c.source for c in _read(p).cells if c.cell_type == "code"))
+               for p in NOTEBOOKS]
+    sources += [(p.name, p.read_text(encoding="utf-8"))
+                for p in sorted((BOOK_DIR.parent / "rocketbook").glob("*.py"))]
+    worded = [(name, label) for name, src in sources for label in _AXIS_LABEL.findall(src)
+              if _label_words(label.strip("fr\"'"))]
+    assert _label_words('"time [s]"') and not _label_words(r'r"$t$ [s]"')
+    assert not worded, f"{len(worded)} axis labels with words: {worded[:12]}"
