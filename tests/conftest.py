@@ -38,6 +38,8 @@ os.environ.setdefault("PYTHONHASHSEED", "0")
 os.environ.setdefault("JUPYTER_PREFER_ENV_PATH", "1")
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
+# tools/ (the notebook runner, the catalogue checker, headless Chromium) for the tests
+sys.path.insert(0, str(REPO_ROOT / "tools"))
 BOOK_DIR = Path(os.environ.get("ROCKETBOOK_BOOK_DIR", REPO_ROOT / "book")).resolve()
 HTML_DIR = BOOK_DIR / "_build" / "html"
 
@@ -140,3 +142,26 @@ def built_html(built_book: BuiltBook) -> BuiltBook:
         pytest.fail(f"the book did not build (exit {built_book.returncode}):\n{tail}",
                     pytrace=False)
     return built_book
+
+
+@pytest.fixture(scope="module")
+def chromium_path() -> str:
+    from chromium import CHROMIUM
+
+    if not CHROMIUM.exists():
+        pytest.skip(f"chromium not found at {CHROMIUM}: .ci/run installs it with apt-get")
+    return str(CHROMIUM)
+
+
+@pytest.fixture(scope="module")
+def browser(chromium_path):
+    """Headless Chromium with the flags of tools/chromium.py (shared with make pdf)."""
+    from chromium import ARGS
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(executable_path=chromium_path, args=ARGS, headless=True)
+        try:
+            yield b
+        finally:
+            b.close()

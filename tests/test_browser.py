@@ -4,21 +4,13 @@ request outside 127.0.0.1."""
 
 from __future__ import annotations
 
-import functools
-import http.server
 import os
-import threading
 import time
 from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
 
-CHROMIUM = Path(os.environ.get("ROCKETBOOK_CHROMIUM", "/usr/bin/chromium"))
-CHROMIUM_ARGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-]
 SCREENSHOT_DIR = os.environ.get("ROCKETBOOK_SCREENSHOTS")  # optional: save a PNG per page
 
 # Wait for MathJax (if the page loads it) to finish typesetting; report what it produced.
@@ -59,42 +51,12 @@ async () => {
 """
 
 
-class _QuietHandler(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):  # keep pytest output clean
-        pass
-
-
-@pytest.fixture(scope="module")
-def chromium_path():
-    if not CHROMIUM.exists():
-        pytest.skip(f"chromium not found at {CHROMIUM}: .ci/run installs it with apt-get")
-    return str(CHROMIUM)
-
-
 @pytest.fixture(scope="module")
 def server(built_html):
-    handler = functools.partial(_QuietHandler, directory=str(built_html.html))
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
-    thread.start()
-    try:
-        yield f"http://127.0.0.1:{httpd.server_address[1]}"
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+    from chromium import serve  # tools/chromium.py
 
-
-@pytest.fixture(scope="module")
-def browser(chromium_path):
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=chromium_path, args=CHROMIUM_ARGS,
-                               headless=True)
-        try:
-            yield b
-        finally:
-            b.close()
+    with serve(built_html.html) as url:
+        yield url
 
 
 SETTLE_S = 0.5      # no request in flight for this long: the page is done loading

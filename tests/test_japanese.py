@@ -12,11 +12,9 @@ from pathlib import Path
 
 import pytest
 
+import check_catalogues  # tools/check_catalogues.py (conftest puts tools/ on the path)
 from conftest import BOOK_DIR, REPO_ROOT
-from test_browser import _math_problems, _outside, _visit, browser, chromium_path  # noqa: F401
-
-sys.path.insert(0, str(REPO_ROOT / "tools"))
-import check_catalogues  # noqa: E402
+from test_browser import _math_problems, _outside, _visit
 
 LOCALE_DIR = BOOK_DIR / "locales" / "ja" / "LC_MESSAGES"
 BUILD = BOOK_DIR / "_build"
@@ -117,7 +115,7 @@ def test_pages_declare_japanese(built_ja):
     assert "断熱膨張" in index
 
 
-def test_japanese_math_typesets_offline(built_ja, browser):  # noqa: F811
+def test_japanese_math_typesets_offline(built_ja, browser):
     proc, html = built_ja
     assert proc.returncode == 0, proc.stdout[-2000:]
     problems = []

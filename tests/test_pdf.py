@@ -6,21 +6,15 @@ import os
 import re
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
 from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks
 
-CHROMIUM = Path(os.environ.get("ROCKETBOOK_CHROMIUM", "/usr/bin/chromium"))
-
-
 @pytest.fixture(scope="module")
-def pdf(built_html, tmp_path_factory):
+def pdf(built_html, chromium_path, tmp_path_factory):
     """Exactly `make pdf`'s two steps (after the HTML build, whose environment it reuses):
     sphinx -b singlehtml, then tools/print_pdf.py."""
-    if not CHROMIUM.exists():
-        pytest.skip(f"chromium not found at {CHROMIUM}: .ci/run installs it with apt-get")
     single = BOOK_DIR / "_build" / "singlehtml"
     env = dict(os.environ, PYTHONHASHSEED="0")
     # the HTML build's environment (-d): the pages are not read a second time

@@ -9,16 +9,10 @@ Debian's (``/usr/bin/chromium``, or ``ROCKETBOOK_CHROMIUM``), driven by Playwrig
 """
 from __future__ import annotations
 
-import functools
-import http.server
-import os
 import sys
-import threading
 from pathlib import Path
 
-CHROMIUM = os.environ.get("ROCKETBOOK_CHROMIUM", "/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+from chromium import ARGS, CHROMIUM, serve
 
 TYPESET_JS = """
 async () => {
@@ -41,45 +35,33 @@ async () => {
 """
 
 
-class _Quiet(http.server.SimpleHTTPRequestHandler):
-    def log_message(self, *args):
-        pass
-
-
 def print_pdf(html_dir: Path, out: Path) -> dict:
     from playwright.sync_api import sync_playwright
 
     html_dir = Path(html_dir).resolve()
     if not (html_dir / "index.html").is_file():
         raise SystemExit(f"{html_dir}/index.html not found: build it with sphinx -b singlehtml")
-    handler = functools.partial(_Quiet, directory=str(html_dir))
-    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-    threading.Thread(target=httpd.serve_forever, daemon=True).start()
     outside = []
-    try:
-        with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS, headless=True)
-            page = browser.new_page()
-            base = f"http://127.0.0.1:{httpd.server_address[1]}/"
-            page.on("request", lambda r: outside.append(r.url)
-                    if not r.url.startswith((base, "data:", "blob:", "about:")) else None)
-            page.goto(base + "index.html", wait_until="load", timeout=120_000)
-            state = page.evaluate(TYPESET_JS)
-            if not state["ok"] or state["errors"] or state["broken"] or outside:
-                raise SystemExit(f"not printing: {state}, outside requests {outside}")
-            page.emulate_media(media="print")
-            out.parent.mkdir(parents=True, exist_ok=True)
-            page.pdf(path=str(out), format="A4", print_background=True,
-                     margin={"top": "15mm", "bottom": "15mm", "left": "12mm",
-                             "right": "12mm"},
-                     display_header_footer=True, header_template="<span></span>",
-                     footer_template='<div style="font-size:8px;width:100%;'
-                                     'text-align:center"><span class="pageNumber">'
-                                     '</span> / <span class="totalPages"></span></div>')
-            browser.close()
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+    with serve(html_dir) as url, sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True)
+        page = browser.new_page()
+        base = url + "/"
+        page.on("request", lambda r: outside.append(r.url)
+                if not r.url.startswith((base, "data:", "blob:", "about:")) else None)
+        page.goto(base + "index.html", wait_until="load", timeout=120_000)
+        state = page.evaluate(TYPESET_JS)
+        if not state["ok"] or state["errors"] or state["broken"] or outside:
+            raise SystemExit(f"not printing: {state}, outside requests {outside}")
+        page.emulate_media(media="print")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        page.pdf(path=str(out), format="A4", print_background=True,
+                 margin={"top": "15mm", "bottom": "15mm", "left": "12mm",
+                         "right": "12mm"},
+                 display_header_footer=True, header_template="<span></span>",
+                 footer_template='<div style="font-size:8px;width:100%;'
+                                 'text-align:center"><span class="pageNumber">'
+                                 '</span> / <span class="totalPages"></span></div>')
+        browser.close()
     return state
 
 
