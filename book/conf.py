@@ -115,16 +115,6 @@ def _mathjax_source() -> Path:
     return src
 
 
-def _copy_mathjax(app, exception) -> None:
-    if exception is not None or app.builder.format != "html":
-        return
-    dest = Path(app.outdir) / "_static" / "mathjax" / MATHJAX_FILE
-    dest.parent.mkdir(parents=True, exist_ok=True)
-    src = _mathjax_source()
-    if not dest.exists() or dest.stat().st_size != src.stat().st_size:
-        shutil.copyfile(src, dest)
-
-
 # A Japanese font from the build, never the system's: the paper's title and its programs'
 # names (資料1, 「断熱膨張の物理」) must not print as empty boxes where the reader's system
 # (or the headless Chromium of `make pdf` and the tests) has no CJK font. IPAexGothic comes
@@ -145,15 +135,18 @@ def _cjk_font_dir() -> Path:
     return src
 
 
-def _copy_cjk_font(app, exception) -> None:
+def _copy_packaged_static(app, exception) -> None:
+    """Copy what the pages load from pinned packages (MathJax, the CJK font and its licence)
+    into the build's _static/, where the HTML expects them."""
     if exception is not None or app.builder.format != "html":
         return
-    dest = Path(app.outdir) / "_static" / "fonts"
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in CJK_FONT_FILES:
-        src = _cjk_font_dir() / name
-        if not (dest / name).exists() or (dest / name).stat().st_size != src.stat().st_size:
-            shutil.copyfile(src, dest / name)
+    static = Path(app.outdir) / "_static"
+    files = [(_mathjax_source(), static / "mathjax" / MATHJAX_FILE)]
+    files += [(_cjk_font_dir() / name, static / "fonts" / name) for name in CJK_FONT_FILES]
+    for src, dest in files:
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        if not dest.exists() or dest.stat().st_size != src.stat().st_size:
+            shutil.copyfile(src, dest)
 
 
 # -- Equation numbers from labels ---------------------------------------------------------
@@ -405,8 +398,7 @@ def _singlehtml_visitors(app) -> None:
 def setup(app):
     app.connect("config-inited", _japanese_prompts, priority=100)  # before the extensions read them
     app.connect("builder-inited", _singlehtml_visitors)
-    app.connect("build-finished", _copy_mathjax)
-    app.connect("build-finished", _copy_cjk_font)
+    app.connect("build-finished", _copy_packaged_static)
     app.connect("doctree-read", _paper_equation_numbers)
     app.connect("doctree-read", _untranslatable)
     _glue_in_translations()
