@@ -31,18 +31,123 @@ its scale (the largest magnitude it takes over the phase)."""
 PICARD_MAX = 400
 
 
+# --- two rules in one batch ------------------------------------------------------------------
+# The error estimate compares every rocket's flight under two rules on the same panels (n and
+# fewer nodes).  Run apart, the two flights pay the whole flight's Python and NumPy overhead
+# twice, and for a sweep of a few dozen rockets that overhead is nearly all the cost; so both
+# run as one batch of twice the rows, the coarse rule laid out on the fine rule's n slots.
+
+class PaddedRule:
+    """The m-node Gauss-Legendre rule laid out on n > m slots: the last node repeated, with
+    zero weight and no say in the interpolant, so that arrays keep the fine rule's shape.
+    The repeated slots carry the same value as the last node, so a search along the nodes
+    (``first_root``) sees nothing new; a flight under it is the m-node flight to rounding."""
+
+    def __init__(self, m: int, n: int):
+        from .integrate import gauss_grid
+        if not 2 <= m < n:
+            raise ValueError(f"a padded rule needs 2 <= m < n, got m={m}, n={n}")
+        base = gauss_grid(m)
+        self.n, self.m = n, m
+        self.nodes = np.concatenate([base.nodes, np.full(n - m, base.nodes[-1])])
+        self.weights = np.concatenate([base.weights, np.zeros(n - m)])
+        self.coefficients = np.zeros((n, n))
+        self.coefficients[:m, :m] = base.coefficients
+        self.cumulative = np.zeros((n, n))
+        self.cumulative[:m, :m] = base.cumulative
+        self.cumulative[m:, :m] = base.cumulative[-1]
+        self.cumulative_t = np.ascontiguousarray(self.cumulative.T)
+
+    def interpolation(self, points) -> np.ndarray:
+        """As ``GaussGrid.interpolation``: zero on the repeated slots."""
+        points = np.asarray(points, dtype=float)
+        vander = _leg.legvander(points.ravel(), self.n - 1).reshape(points.shape + (self.n,))
+        return vander @ self.coefficients
+
+
+class PairedRule:
+    """Two rules with the same number of slots over one batch: rows below ``split`` use
+    ``first``, the others ``second``.  Row subsets must keep the rows in order
+    (:func:`subgrid`), so that each rule's rows stay one contiguous block."""
+
+    def __init__(self, first, second, split: int):
+        if first.n != second.n:
+            raise ValueError("paired rules need the same number of slots")
+        self.first, self.second, self.split, self.n = first, second, int(split), first.n
+
+
+def subgrid(grid, idx):
+    """The rule(s) of the rows ``idx`` (increasing) of a batch under ``grid``."""
+    if not isinstance(grid, PairedRule):
+        return grid
+    idx = np.asarray(idx)
+    if idx.size > 1 and np.any(np.diff(idx) <= 0):
+        raise ValueError("subgrid needs the rows in increasing order")
+    c = int(np.searchsorted(idx, grid.split))
+    if c == len(idx):
+        return grid.first
+    if c == 0:
+        return grid.second
+    return PairedRule(grid.first, grid.second, c)
+
+
+def first_rule(grid):
+    """The rule of a batch's first row."""
+    return grid.first if isinstance(grid, PairedRule) else grid
+
+
+def _halves(grid, *arrays):
+    c = grid.split
+    return [a[:c] for a in arrays], [a[c:] for a in arrays]
+
+
+def _weights(grid, rows: int) -> np.ndarray:
+    """The quadrature weights of every row's rule, (rows, n); (1, n) for one rule."""
+    if not isinstance(grid, PairedRule):
+        return grid.weights[None, :]
+    c = grid.split
+    return np.concatenate([np.broadcast_to(grid.first.weights, (c, grid.n)),
+                           np.broadcast_to(grid.second.weights, (rows - c, grid.n))])
+
+
+def _legendre(values: np.ndarray, grid) -> np.ndarray:
+    """Legendre coefficients (rows, n) of each row's interpolant from its node values."""
+    if isinstance(grid, PairedRule):
+        (v1,), (v2,) = _halves(grid, values)
+        return np.concatenate([v1 @ grid.first.coefficients.T,
+                               v2 @ grid.second.coefficients.T])
+    return values @ grid.coefficients.T
+
+
 def nodes(edges: np.ndarray, grid) -> tuple[np.ndarray, np.ndarray]:
     """σ at the Gauss nodes of every panel, (rows, panels, n), and the panels' half-widths
     (rows, panels)."""
     half = (edges[:, 1:] - edges[:, :-1]) / 2
     mid = (edges[:, 1:] + edges[:, :-1]) / 2
+    if isinstance(grid, PairedRule):
+        (m1, h1), (m2, h2) = _halves(grid, mid, half)
+        return np.concatenate([m1[..., None] + h1[..., None] * grid.first.nodes,
+                               m2[..., None] + h2[..., None] * grid.second.nodes]), half
     return mid[..., None] + half[..., None] * grid.nodes, half
+
+
+def quadrature(F: np.ndarray, half: np.ndarray, grid) -> np.ndarray:
+    """The integral over the whole phase of values F (rows, panels, n, ...) given at the
+    nodes: (rows, ...)."""
+    w = half[..., None] * _weights(grid, F.shape[0])[:, None, :]
+    w = w.reshape(w.shape + (1,) * (F.ndim - 3))
+    return (F * w).sum(axis=(1, 2))
 
 
 def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     """Running integrals of the node derivatives G (rows, panels, n, k) from y0 (rows, k):
     the values at the nodes (rows, panels, n, k), at the panel starts (rows, panels, k) and at
     the end of the phase (rows, k)."""
+    if isinstance(grid, PairedRule):
+        (g1, y1, h1), (g2, y2, h2) = _halves(grid, G, y0, half)
+        return tuple(np.concatenate(pair) for pair in
+                     zip(accumulate(g1, y1, h1, grid.first),
+                         accumulate(g2, y2, h2, grid.second)))
     rows, panels, n, k = G.shape
     G = G * half[..., None, None]
     if k == 1:
@@ -137,7 +242,11 @@ def interpolate(values: np.ndarray, edges: np.ndarray, sigma: np.ndarray, grid):
     with np.errstate(invalid="ignore", divide="ignore"):
         xi = np.where(b > a, 2 * (sigma - a) / (b - a) - 1, 0.0)
     rows = np.arange(values.shape[0])
-    basis = grid.interpolation(xi)                          # (rows, n)
+    if isinstance(grid, PairedRule):
+        (x1,), (x2,) = _halves(grid, xi)
+        basis = np.concatenate([grid.first.interpolation(x1), grid.second.interpolation(x2)])
+    else:
+        basis = grid.interpolation(xi)                      # (rows, n)
     return np.einsum("rn,rnk->rk", basis, values[rows, panel])
 
 
@@ -168,7 +277,7 @@ def first_root(values: np.ndarray, start: np.ndarray, end: np.ndarray, edges: np
     a = np.take_along_axis(edges, panel[:, None], 1)[:, 0]
     b = np.take_along_axis(edges, panel[:, None] + 1, 1)[:, 0]
     width = np.where(b > a, b - a, 1.0)
-    coef = np.einsum("ij,rj->ri", grid.coefficients, values[np.arange(rows), panel])
+    coef = _legendre(values[np.arange(rows), panel], grid)
     dcoef = _leg.legder(coef.T).T
     t0 = np.nan_to_num(target)
 
@@ -185,6 +294,8 @@ def first_root(values: np.ndarray, start: np.ndarray, end: np.ndarray, edges: np
         xi = 2 * (s - a) / width - 1
         slope = _leg.legval(xi, dcoef.T, tensor=False) * 2 / width * sign
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = np.where(slope != 0, f(s) / slope, 0.0)
-        s = np.clip(s - np.nan_to_num(step), lo, hi)
+            step = np.nan_to_num(np.where(slope != 0, f(s) / slope, 0.0))
+        s = np.clip(s - step, lo, hi)
+        if np.all(np.abs(step) <= 1e-15 * width):
+            break                          # converged to rounding in every row
     return np.where(found, s, np.nan)

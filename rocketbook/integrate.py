@@ -189,17 +189,8 @@ def graded_edges(left, right, pieces: int = 1, most: int = 48) -> np.ndarray:
     panels.  Every row gets the same number of edges (repeated edges make empty panels, which
     contribute nothing), so a batch stays one array.
     """
-    left = np.asarray(left, dtype=float)
-    right = np.asarray(right, dtype=float)
-    with np.errstate(over="ignore"):                # "no singular point" may be huge
-        left = np.asarray(left, dtype=float) * GRADING
-        right = np.asarray(right, dtype=float) * GRADING
-    with np.errstate(divide="ignore", invalid="ignore"):
-        n_l = np.where(left < 1, np.ceil(np.log2(1 / np.maximum(left, 2.0**-most))), 0)
-        n_r = np.where(right < 1, np.ceil(np.log2(1 / np.maximum(right, 2.0**-most))), 0)
-    n_l = np.clip(np.nan_to_num(n_l), 0, most).astype(int)
-    n_r = np.clip(np.nan_to_num(n_r), 0, most).astype(int)
-    rows = left.shape[0]
+    n_l, n_r = _halvings(left, most), _halvings(right, most)
+    rows = n_l.shape[0]
     u = [np.zeros(rows), np.ones(rows)]
     u += [np.full(rows, k / pieces) for k in range(1, pieces)]
     for k in range(1, int(n_l.max(initial=0)) + 1):
@@ -207,6 +198,16 @@ def graded_edges(left, right, pieces: int = 1, most: int = 48) -> np.ndarray:
     for k in range(1, int(n_r.max(initial=0)) + 1):
         u.append(np.where(k <= n_r, 1 - 0.5**k, 1.0))
     return 2 * np.sort(np.stack(u, axis=1), axis=1) - 1
+
+
+def _halvings(distance, most: int) -> np.ndarray:
+    """How many times a panel ending at relative ``distance`` from a singular point halves
+    (0 with none nearby, at most ``most``; a NaN distance counts as none)."""
+    # "no singular point" may be huge: (its 1/d is 0, log2 -inf, and unused)
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        d = np.asarray(distance, dtype=float) * GRADING
+        n = np.ceil(np.log2(1 / np.maximum(d, 2.0**-most)))
+    return np.where(d < 1, np.minimum(n, most), 0).astype(int)
 
 
 def refine(edges: np.ndarray, level: int) -> np.ndarray:

@@ -45,7 +45,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .collocation import accumulate, first_root, interpolate, nodes, picard
+from .collocation import (PaddedRule, PairedRule, accumulate, first_root, first_rule,
+                          interpolate, nodes, picard, quadrature, subgrid)
 from .integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
 from .parameters import check
 
@@ -500,7 +501,7 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     t_sig, thrust, m, extra = phase.rates(r, a, b, sig, pad=pad)
     # panels short against the drag's time scale M/(kV) (a light bottle with a large
     # frontal area), so that the fixed point settles on each
-    tau = np.einsum("rpn,n->r", np.nan_to_num(t_sig) * half[..., None], grid.weights)
+    tau = quadrature(np.nan_to_num(t_sig), half, grid)
     with np.errstate(invalid="ignore", divide="ignore"):
         v_est = np.abs(y0[:, V_]) + np.nanmax(thrust / m, axis=(1, 2)) * tau
         stiff = np.nan_to_num(r["k"] * v_est / np.nanmin(m, axis=(1, 2)) * tau)
@@ -587,7 +588,7 @@ def _motion_rows(mask, phase, r, a, b, y, pad, free, level, grid, describe, sign
         return y2, seg
     sub = None if describe is None else (lambda i: describe(idx[i]))
     y_sub, seg = _motion(phase, _rows(r, idx), a[idx], b[idx], y[idx], pad[idx], free[idx],
-                         level, grid, sub, None if sign is None else sign[idx])
+                         level, subgrid(grid, idx), sub, None if sign is None else sign[idx])
     out = y.copy()
     out[idx] = y_sub
     seg["sub"] = idx
@@ -602,7 +603,7 @@ def _root_rows(mask, seg, values, start, end, target, rising):
     if len(idx):
         tgt = np.broadcast_to(np.asarray(target, dtype=float), mask.shape)[idx]
         out[idx] = first_root(values[idx], start[idx], end[idx], seg["edges"][idx],
-                              seg["grid"], tgt, rising)
+                              subgrid(seg["grid"], idx), tgt, rising)
     return out
 
 
@@ -840,8 +841,7 @@ def _heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
         near = np.minimum(np.pi / 2 - hi, branch)
         left = np.where(span > 0, (lo + np.pi / 2) / span, np.inf)
         right = np.where(span > 0, near / span, np.inf)
-    left, right = np.nan_to_num(left, nan=np.inf), np.nan_to_num(right, nan=np.inf)
-    edges = refine(graded_edges(left, right, pieces=2), level)
+    edges = refine(graded_edges(left, right, pieces=2), level)     # (a NaN: no grading)
     sig, half = nodes(edges, grid)
     theta = lo[:, None, None] + (span / 2)[:, None, None] * (sig + 1)
     u = dr.horizontal_speed(g[:, None, None], theta, yb[:, TH][:, None, None],
@@ -850,15 +850,45 @@ def _heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
     dt = u / (g[:, None, None] * c**2) * (span / 2)[:, None, None]
     G = np.stack([dt, u * dt, u * np.tan(theta) * dt,
                   k[:, None, None] * (u / c)**3 * dt], axis=-1)
-    w = np.einsum("rpnk,n->rk", G * half[..., None, None], grid.weights)
+    w = quadrature(G, half, grid)
     return w                                  # (rows, 4): Δt, ΔX, Δh (>0 up), ΔW
 
 
-def _slanted_coast(r, yb, m, level, grid, iterations=30):
+GUESS_NODES = 8
+
+
+def _landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max, iterations=6):
+    """A better first guess of the landing's z = tan²θ than the parabola's (``z``): a few
+    Newton steps as in ``_slanted_coast``, with the descent's height from one panel of
+    ``GUESS_NODES`` Gauss-Legendre nodes over ψ = asinh(tanθ) = ln(secθ + tanθ).  In ψ the
+    hodograph's F(θ) = secθ tanθ + ln(secθ + tanθ) is sinh ψ cosh ψ + ψ, an entire
+    function, and dh/dψ = -(u²/g) sinh ψ cosh ψ tends to a constant as the fall turns
+    vertical, so one panel does where θ needs panels graded towards -90°."""
+    from .integrate import gauss_grid
+    dr = _gen()[3]
+    rule = gauss_grid(GUESS_NODES)
+    x = np.append(rule.nodes, -1.0)                # and the lower end, for the slope
+    w = np.append(rule.weights, 0.0)
+    g = r["g"]
+    psi_top = np.arcsinh(np.tan(top))
+    for _ in range(iterations):
+        psi = -np.arcsinh(np.sqrt(z))
+        half = (psi_top - psi) / 2
+        pn = psi[:, None] + half[:, None] * (x + 1)
+        u = dr.horizontal_speed(g[:, None], np.arctan(np.sinh(pn)), th_b[:, None],
+                                u0[:, None], vt[:, None])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            dh = (u**2 * np.sinh(pn) * np.cosh(pn) / g[:, None]) @ w * half
+            z = z + 2 * g * (h_top + dh) / u[:, -1]**2
+        z = np.clip(np.nan_to_num(z, nan=z_max), z_min, z_max)
+    return z
+
+
+def _slanted_coast(r, yb, m, level, grid, iterations=60):
     """Apex and landing (rows, 8) of slanted coasts: the heading θ falls monotonically
     (V θ' = -g cos θ), so it is the coast's natural variable; the apex is θ = 0, the
-    landing the heading where the height is back at 0, found by Newton's method on h(θ)
-    (dh/dθ = -u² tanθ/(g cos²θ), in closed form)."""
+    landing the heading where the height is back at 0, found by Newton's method on h as a
+    function of z = tan²θ, in which it is nearly a straight line (see below)."""
     dr = _gen()[3]
     rows = len(m)
     g = r["g"]
@@ -882,59 +912,54 @@ def _slanted_coast(r, yb, m, level, grid, iterations=30):
     top = np.minimum(th_b, 0.0)
     h_top = np.where(rising, apex[:, H_], yb[:, H_])
     lands = h_top > 0
-    # a first guess without drag: the parabola's landing heading; then a bracket
-    # [lo, hi] with h(lo) < 0 < h(hi) (h falls without bound towards -90°), and Newton's
-    # method kept inside it, bisecting where a step would leave it
+    base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
+    # In z = tan²θ the descent's height has dh/dz = -u²/(2g): a straight line without drag
+    # (u constant: the parabola), and convex with it (u only falls), so Newton's method is
+    # exact in one step without drag and otherwise approaches the landing from above ground
+    # without overshooting.  The first guess is the parabola's landing; a bracket
+    # [z_lo, z_hi] (h >= 0 at z_lo, h < 0 at z_hi) guards the steps against rounding.
+    # (z stays below that of 1e-7 rad from the vertical, where the hodograph's
+    # log(sec + tan) fails: a descent still above ground there is left to the coast in time.)
+    z_top = np.tan(top)**2
+    z_max = np.tan(np.pi / 2 - 1e-7)**2
     vz_top = np.where(rising, 0.0, yb[:, V_] * np.sin(th_b))
     u_top = np.where(rising, apex[:, V_], u0)
-    th = -np.arctan(np.sqrt(vz_top**2 + 2 * g * np.maximum(h_top, 0)) / u_top)
-    th = np.where(lands, np.minimum(th, top - 1e-12), top)
-    base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
-
-    def height(th):
-        return h_top + _heading_quadrature(r, yb, u0, vt, th, top, level, grid)[:, 2]
-
-    hi, lo = top.copy(), np.full(rows, np.nan)
-    h = height(th)
-    for _ in range(60):                       # find a heading below the ground
-        below = lands & (h < 0)
-        lo = np.where(below & np.isnan(lo), th, lo)
-        hi = np.where(lands & (h >= 0), np.minimum(hi, np.where(h >= 0, th, hi)), hi)
-        need = lands & np.isnan(lo)
-        if not need.any():
-            break
-        # (no closer to -90° than 1e-7 rad, where the hodograph's log(sec + tan) fails)
-        th = np.where(need, np.maximum(-np.pi / 2 + (th + np.pi / 2) / 4,
-                                       -np.pi / 2 + 1e-7), th)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            h = np.where(need, height(th), h)
-        if np.all(~need | (th <= -np.pi / 2 + 1e-7)):
-            lo = np.where(need & (h < 0), th, lo)
-            break
-    lo = np.where(lands, lo, top)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = (vz_top**2 + 2 * g * np.maximum(h_top, 0)) / u_top**2
+    z_min = z_top * (1 + 1e-12) + 1e-24
+    z = np.where(lands, np.clip(np.nan_to_num(z, nan=z_max), z_min, z_max), z_top)
+    z = np.where(lands, _landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max), z_top)
+    z_lo, z_hi = z_top.copy(), np.full(rows, np.inf)
+    tol = _FIXED_POINT[0] or 1e-14
+    done = ~lands
     for _ in range(iterations):
+        th = -np.arctan(np.sqrt(z))
+        dq = _heading_quadrature(r, yb, u0, vt, th, top, level, grid)
+        h = h_top + dq[:, 2]
+        z_lo = np.where(h >= 0, np.maximum(z_lo, z), z_lo)
+        z_hi = np.where(h < 0, np.minimum(z_hi, z), z_hi)
         u = dr.horizontal_speed(g, th, th_b, u0, vt)
-        slope = -u**2 * np.tan(th) / (g * np.cos(th)**2)     # dh/dθ (> 0 going down)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = np.where(lands, th - h / slope, th)
-        if np.all(np.abs(step - th) <= 1e-15 * np.abs(th)):
-            break                                # h is zero to rounding at th
-        inside = (step >= lo) & (step <= hi) & np.isfinite(step)
-        th = np.where(lands, np.where(inside, step, 0.5 * (lo + hi)), th)
-        h = height(th)
-        lo = np.where(lands & (h < 0), th, lo)
-        hi = np.where(lands & (h >= 0), th, hi)
-    dq = _heading_quadrature(r, yb, u0, vt, th, top, level, grid)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            step = 2 * g * h / u**2
+        done = done | ~np.isfinite(step) | (np.abs(step) <= tol * z) | (
+            (z >= z_max) & (h > 0))
+        if done.all():
+            break
+        new = z + step
+        inside = (new > z_lo) & (new < z_hi)
+        bisect = np.where(np.isfinite(z_hi), 0.5 * (z_lo + z_hi), 4 * (1 + z))
+        z = np.where(done, z, np.minimum(np.where(inside, new, bisect), z_max))
     land = np.full((rows, K_STATE), np.nan)
     land[:, T_] = base[:, 0] + dq[:, 0]
     land[:, X_] = base[:, 1] + dq[:, 1]
     land[:, H_] = base[:, 2] + dq[:, 2]
     land[:, WD] = base[:, 3] + dq[:, 3]
-    u = dr.horizontal_speed(g, th, th_b, u0, vt)
     land[:, TH] = th
     land[:, V_] = u / np.cos(th)
     land[~lands] = np.nan
-    found = ~lands | np.isfinite(lo)
+    # not found: no finite height or speed, still above ground 1e-7 rad from the vertical,
+    # or no convergence within the iterations
+    found = ~lands | (done & np.isfinite(step) & ~((z >= z_max) & (h > 0)))
     land[~found] = np.nan
     return apex, land, found
 
@@ -998,7 +1023,7 @@ def _fly(q, level, grid, describe, keep=False):
     ev["tube_exit"] = np.full((rows, K_STATE), np.nan)
     if tube.any():
         w = np.flatnonzero(tube)
-        yt, seg = _tube(_rows(q, w), level, grid, describe)
+        yt, seg = _tube(_rows(q, w), level, subgrid(grid, w), describe)
         y[w] = yt
         lifted[w] = True
         ev["tube_exit"][w] = yt
@@ -1021,8 +1046,8 @@ def _fly(q, level, grid, describe, keep=False):
         r = _rows(q, w)
         yp, lp = y[w], lifted[w]
         for choked, a, b in ((True, r["rho_1"], r["rho_c"]), (False, r["rho_c"], r["rho_b"])):
-            yp, lp, s, lt, rt = _powered(AirPhase(q, choked), r, a, b, yp, lp, level, grid,
-                                         describe)
+            yp, lp, s, lt, rt = _powered(AirPhase(q, choked), r, a, b, yp, lp, level,
+                                         subgrid(grid, w), describe)
             for seg in s:
                 seg["rows"] = w[seg["sub"]]
             segs += s
@@ -1060,7 +1085,8 @@ def _fly(q, level, grid, describe, keep=False):
     lost = np.zeros(rows, bool)
     if slanted.any():
         w = np.flatnonzero(slanted)
-        a_, l_, found_land = _slanted_coast(_rows(q, w), y[w], m[w], level, grid)
+        a_, l_, found_land = _slanted_coast(_rows(q, w), y[w], m[w], level,
+                                            subgrid(grid, w))
         apex[w], land[w] = a_, l_
         # a descent that turns vertical before it lands (a light bottle, much drag): the
         # heading comes within 1e-7 rad of -90°, and the coast in time takes over
@@ -1070,7 +1096,7 @@ def _fly(q, level, grid, describe, keep=False):
     if general.any():
         w = np.flatnonzero(general)
         r = _rows(q, w)
-        coast_segs = _coast(r, y[w], m[w], level, grid, describe)
+        coast_segs = _coast(r, y[w], m[w], level, subgrid(grid, w), describe)
         need_apex = vz_b[w] > 0
         ca, cl = _coast_events(coast_segs, need_apex)
         fill = q["vertical"][w] | lost[w]   # slanted rows keep their quadrature events
@@ -1197,14 +1223,18 @@ def _solve_levels(q, rows, describe, keep, nodes_fixed, tol):
         out["error_estimate"] = np.full(rows, np.nan)
         out["level"] = np.zeros(rows, int)
         return out
-    fine_grid, coarse_grid = ((gauss_grid(NODES), gauss_grid(COARSE)) if tol < LOOSE else
-                              (gauss_grid(10), gauss_grid(8)))
+    n, m = (NODES, COARSE) if tol < LOOSE else (10, 8)
+    fine_grid, coarse_grid = gauss_grid(n), PaddedRule(m, n)
     result, todo = None, np.arange(rows)
     for level in range(MAX_LEVEL + 1):
         r = q if len(todo) == rows else _rows(q, todo)
-        sub = None if describe is None else (lambda i, todo=todo: describe(todo[i]))
-        fine = _fly(r, level, fine_grid, sub, keep)
-        coarse = _fly(r, level, coarse_grid, sub)
+        # both rules in one batch: the rows twice over, the fine rule's first
+        count = len(todo)
+        both = _rows(r, np.tile(np.arange(count), 2))
+        sub = None if describe is None else (
+            lambda i, todo=todo, count=count: describe(todo[i % count]))
+        pair = _fly(both, level, PairedRule(fine_grid, coarse_grid, count), sub, keep)
+        fine, coarse = _split_rules(pair, count)
         err = _estimate(fine, coarse, r)
         fine["error_estimate"] = err
         fine["level"] = np.full(len(todo), level)
@@ -1223,6 +1253,18 @@ def _solve_levels(q, rows, describe, keep, nodes_fixed, tol):
     raise ConvergenceError(f"the whole flight of {who} did not converge (error estimate "
                            f"{result['error_estimate'][i]:.2g} after {MAX_LEVEL} panel "
                            "halvings)")
+
+
+def _split_rules(pair, count):
+    """The results of a batch of 2·count rows, the fine rule's first: (fine, coarse); what
+    is not per row (the segments of a single flight) stays with the fine results."""
+    fine, coarse = {}, {}
+    for k, v in pair.items():
+        if isinstance(v, np.ndarray) and v.shape[:1] == (2 * count,):
+            fine[k], coarse[k] = v[:count], v[count:]
+        else:
+            fine[k] = v
+    return fine, coarse
 
 
 def _estimate(fine, coarse, q):
@@ -1258,7 +1300,7 @@ def _segment_samples(seg, q, count):
     sig = np.linspace(lo, hi, count)
     rep = np.zeros(count, dtype=int)
     Y, edges = seg["Y"][rep], seg["edges"][rep]
-    return interpolate(Y, edges, sig, seg["grid"]), sig
+    return interpolate(Y, edges, sig, first_rule(seg["grid"])), sig
 
 
 def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
@@ -1430,6 +1472,7 @@ def _coast_path(q, sol):
                 continue
             sig = -1 + 2 * (t[inside] - t0) / (t1 - t0)
             rep = np.zeros(int(inside.sum()), dtype=int)
-            out[inside] = interpolate(seg["Y"][rep], seg["edges"][rep], sig, seg["grid"])
+            out[inside] = interpolate(seg["Y"][rep], seg["edges"][rep], sig,
+                                      first_rule(seg["grid"]))
         return out[:, 3], out[:, 4], out[:, 2]
     return path
