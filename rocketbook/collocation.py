@@ -26,7 +26,8 @@ from numpy.polynomial import legendre as _leg
 
 PICARD_TOL = 1e-14
 """A Picard sweep has converged when no active value changes by more than this, relative to
-its scale (the largest magnitude it takes over the phase)."""
+its scale (the largest magnitude it takes over the phase), or when the sweeps contract fast
+enough that what the last change leaves to go is below it."""
 
 PICARD_MAX = 400
 
@@ -143,24 +144,32 @@ def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     """Running integrals of the node derivatives G (rows, panels, n, k) from y0 (rows, k):
     the values at the nodes (rows, panels, n, k), at the panel starts (rows, panels, k) and at
     the end of the phase (rows, k)."""
-    if isinstance(grid, PairedRule):
-        (g1, y1, h1), (g2, y2, h2) = _halves(grid, G, y0, half)
-        return tuple(np.concatenate(pair) for pair in
-                     zip(accumulate(g1, y1, h1, grid.first),
-                         accumulate(g2, y2, h2, grid.second)))
     rows, panels, n, k = G.shape
     G = G * half[..., None, None]
-    if k == 1:
-        g = G[..., 0]
-        local, totals = (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
+    if isinstance(grid, PairedRule):
+        c = grid.split
+        (l1, t1), (l2, t2) = _panel_integrals(G[:c], grid.first), _panel_integrals(G[c:],
+                                                                                 grid.second)
+        local, totals = np.concatenate([l1, l2]), np.concatenate([t1, t2])
     else:
-        # nodes first: one matrix product for every row, panel and component
-        flat = np.ascontiguousarray(np.moveaxis(G, 2, 0)).reshape(n, -1)
-        local = np.moveaxis((grid.cumulative @ flat).reshape(n, rows, panels, k), 0, 2)
-        totals = (grid.weights @ flat).reshape(rows, panels, k)
+        local, totals = _panel_integrals(G, grid)
     ends = y0[:, None, :] + np.cumsum(totals, axis=1)
     starts = ends - totals
-    return starts[:, :, None, :] + local, starts, ends[:, -1, :]
+    local += starts[:, :, None, :]
+    return local, starts, ends[:, -1, :]
+
+
+def _panel_integrals(G, grid):
+    """The integrals of G (rows, panels, n, k; the panels' half-widths included) from each
+    panel's start to its nodes, and over each whole panel (rows, panels, k)."""
+    rows, panels, n, k = G.shape
+    if k == 1:
+        g = G[..., 0]
+        return (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
+    # nodes first: one matrix product for every row, panel and component
+    flat = np.ascontiguousarray(np.moveaxis(G, 2, 0)).reshape(n, -1)
+    local = np.moveaxis((grid.cumulative @ flat).reshape(n, rows, panels, k), 0, 2)
+    return local, (grid.weights @ flat).reshape(rows, panels, k)
 
 
 GLOBAL_SWEEPS = 80
@@ -203,6 +212,11 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
                 # diverging, or contracting too slowly to finish: panel by panel instead
                 if not np.isfinite(worst) or (sweep > 4 and worst > 0.7 * last):
                     break
+                # a contraction by ρ leaves at most ρ/(1 - ρ) of the last change to go;
+                # ρ from the last two sweeps (not the first: it builds the solution up)
+                rho = worst / last
+                if sweep >= 2 and rho < 0.5 and worst * rho / (1 - rho) <= tol:
+                    return Y, starts, end
                 last = worst
     Y = np.empty((rows, panels, grid.n, k))
     starts = np.empty((rows, panels, k))
