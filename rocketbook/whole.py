@@ -45,8 +45,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .collocation import (PaddedRule, PairedRule, accumulate, first_root, first_rule,
-                          interpolate, nodes, picard, quadrature, subgrid)
+from .collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate, first_root,
+                          first_rule, interpolate, nodes, picard, quadrature, subgrid)
 from .integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
 from .parameters import check
 
@@ -765,6 +765,28 @@ def _vertical_coast(r, yb, m):
     return t_up, H, t_down, w, work
 
 
+def _vertical_fall(r, yb, m):
+    """Closed forms of chapter 9 for vertical coasts that start falling (the apex came in
+    the thrust): the fall from rest joined at the time t_0 at which it reaches the burnout's
+    downward speed w_b.  Returns the time to the ground, the impact speed, the drag's work
+    and which rows these hold for (a fall from below the launch height, or at or above the
+    terminal speed, is left to the coast in time)."""
+    dr = _gen()[3]
+    g = r["g"]
+    wb, hb = -yb[:, V_], yb[:, H_]
+    drag, vts = _terminal_speed(r, m)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t0 = np.where(drag, dr.fall_start_time(g, vts, wb), wb / g)
+        H0 = np.where(drag, dr.fallen_distance(g, t0, vts), wb**2 / (2 * g))
+        Hs = hb + H0
+        t_down = np.where(drag, dr.fall_time(Hs, g, vts), np.sqrt(2 * Hs / g)) - t0
+        w = np.where(drag, dr.impact_speed(Hs, g, vts), np.sqrt(2 * g * Hs))
+    # the drag's work from the energy balance of chapter 9, as in _vertical_coast
+    work = 0.5 * m * wb**2 + m * g * hb - 0.5 * m * w**2
+    ok = (hb > 0) & (wb >= 0) & (~drag | (wb < vts)) & np.isfinite(t_down) & np.isfinite(w)
+    return t_down, w, work, ok
+
+
 def _coast(r, yb, m, level, grid, describe):
     """A coast by collocation in time, velocity components (vx, vz) as the unknowns
     (regular through a near-vertical apex, where the heading turns fast); spans of the
@@ -930,7 +952,7 @@ def _slanted_coast(r, yb, m, level, grid, iterations=60):
     z = np.where(lands, np.clip(np.nan_to_num(z, nan=z_max), z_min, z_max), z_top)
     z = np.where(lands, _landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max), z_top)
     z_lo, z_hi = z_top.copy(), np.full(rows, np.inf)
-    tol = _FIXED_POINT[0] or 1e-14
+    tol = _FIXED_POINT[0] or PICARD_TOL     # (the fixed points' tolerance: see solve)
     done = ~lands
     for _ in range(iterations):
         th = -np.arctan(np.sqrt(z))
@@ -1079,8 +1101,19 @@ def _fly(q, level, grid, describe, keep=False):
         l_[:, WD] = y[w, WD] + work
         l_[H <= 0] = np.nan                  # the coast never gets above the launch height
         apex[w], land[w] = a_, l_
-    # slanted coasts by quadrature over the heading (chapter 9's hodograph); vertical ones
-    # that start falling, and the sampled path of a single flight, by collocation in time
+    # vertical coasts that start falling: the fall of chapter 9 joined at the burnout's speed
+    falling = lifted & q["vertical"] & ~closed
+    if falling.any():
+        w = np.flatnonzero(falling)
+        t_down, wl, work, ok = _vertical_fall(_rows(q, w), y[w], m[w])
+        l_ = y[w].copy()
+        l_[:, T_], l_[:, H_], l_[:, V_] = y[w, T_] + t_down, 0.0, -wl
+        l_[:, WD] = y[w, WD] + work
+        land[w[ok]] = l_[ok]
+        falling[w[~ok]] = False
+    # slanted coasts by quadrature over the heading (chapter 9's hodograph); the falls the
+    # closed forms cannot take, and the sampled path of a single flight, by collocation in
+    # time
     slanted = lifted & ~closed & ~q["vertical"]
     lost = np.zeros(rows, bool)
     if slanted.any():
@@ -1091,7 +1124,7 @@ def _fly(q, level, grid, describe, keep=False):
         # a descent that turns vertical before it lands (a light bottle, much drag): the
         # heading comes within 1e-7 rad of -90°, and the coast in time takes over
         lost[w] = ~found_land
-    general = lifted & ~closed & (q["vertical"] | keep | lost)
+    general = lifted & ~closed & ((q["vertical"] & ~falling) | keep | lost)
     coast_segs = []
     if general.any():
         w = np.flatnonzero(general)
@@ -1099,13 +1132,15 @@ def _fly(q, level, grid, describe, keep=False):
         coast_segs = _coast(r, y[w], m[w], level, subgrid(grid, w), describe)
         need_apex = vz_b[w] > 0
         ca, cl = _coast_events(coast_segs, need_apex)
-        fill = q["vertical"][w] | lost[w]   # slanted rows keep their quadrature events
+        # slanted rows keep their quadrature events, falls their closed forms
+        fill = (q["vertical"][w] & ~falling[w]) | lost[w]
         for cart, out in ((ca, apex), (cl, land)):
             full = np.full((len(w), K_STATE), np.nan)
             full[:, T_], full[:, X_], full[:, H_], full[:, WD] = (cart[:, 0], cart[:, 3],
                                                                  cart[:, 4], cart[:, 5])
             speed = np.hypot(cart[:, 1], cart[:, 2])
-            full[:, V_] = speed
+            # (a vertical rocket's V is its vertical velocity: negative coming down)
+            full[:, V_] = np.where(q["vertical"][w], cart[:, 2], speed)
             full[:, TH] = np.arctan2(cart[:, 2], cart[:, 1])
             out[w[fill]] = full[fill]
         for seg in coast_segs:
@@ -1209,7 +1244,6 @@ def solve(p: dict, describe=None, keep=False, nodes_fixed=None,
         raise ValueError(f"tolerance must be in [1e-13, 1e-3], got {tolerance!r}")
     q = prepare(p)
     rows = len(q["p0"])
-    from .collocation import PICARD_TOL
     _FIXED_POINT[0] = max(PICARD_TOL, tol * 1e-3)
     try:
         return _solve_levels(q, rows, describe, keep, nodes_fixed, tol)

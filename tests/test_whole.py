@@ -151,6 +151,8 @@ def test_energy_bookkeeping_balances():
     dict(launch_angle=70, launch_tube_length=0.08, launch_tube_area=1e-4, air_mass=True,
          inertial_head=True, drag_coefficient=0.7, air_pulse=True),
     dict(p0=1.5e5, fill=0.6, drag_coefficient=0.5),        # the apex within the burn
+    dict(p0=2e5, fill=0.55, drag_coefficient=0.5, air_pulse=True, air_mass=True),
+    # ^ the apex within the air pulse: it falls from burnout (the closed-form fall)
     dict(p0=6.4e5, fill=0.51, bottle_area=0.012, length=0.9, nozzle_area=2.7e-5,
          dry_mass=0.16, drag_coefficient=0.5, air_pulse=True),      # waits on the pad
     dict(p0=1.5e5, fill=0.43, p_atm=5e4, bottle_area=0.0094, nozzle_area=2.46e-4,
@@ -161,7 +163,8 @@ def test_cases_against_the_reference(options):
     r = rb.WaterRocket(**options)
     f = r.fly()
     ref = whole_flight_solve_ivp(r, rtol=1e-13)
-    keys = [k for k in whole.REPORTED if np.isfinite(ref[k])]
+    velocities = ("water_out_velocity", "burnout_velocity", "landing_velocity")
+    keys = [k for k in whole.REPORTED + velocities if np.isfinite(ref[k])]
     assert f.landing is None if np.isnan(ref["landing_t"]) else f.landing is not None
     assert_close(f, ref, rel=1e-9, keys=keys)
     if np.isfinite(ref["liftoff_t"]):

@@ -5,7 +5,7 @@ Every function here was derived and verified in book/09-drag-coast.ipynb; change
 chapter and run `make codegen`, never this file."""
 import numpy
 
-__all__ = ['drag_force', 'fall_time', 'fallen_distance', 'falling_speed', 'horizontal_speed', 'impact_speed', 'rise_height', 'rising_height', 'rising_velocity', 'terminal_speed', 'time_to_apex']
+__all__ = ['drag_force', 'fall_start_time', 'fall_time', 'fallen_distance', 'falling_speed', 'horizontal_speed', 'impact_speed', 'rise_height', 'rising_height', 'rising_velocity', 'terminal_speed', 'time_to_apex']
 
 
 def drag_force(A, C_D, V, rho_a):
@@ -20,6 +20,18 @@ def drag_force(A, C_D, V, rho_a):
     Arguments (SI units): A, C_D, V, rho_a.
     """
     return (1/2)*A*C_D*V**2*rho_a
+
+
+def fall_start_time(g, v_t, w_b):
+    r"""Time a fall from rest takes to reach the downward speed w_b < v_t, with drag [s].
+
+    .. math::
+
+        t_0 = \frac{v_{t} \operatorname{atanh}{\left(\frac{w_{b}}{v_{t}} \right)}}{g}
+
+    Arguments (SI units): g, v_t, w_b.
+    """
+    return v_t*numpy.arctanh(w_b/v_t)/g
 
 
 def fall_time(H, g, v_t):

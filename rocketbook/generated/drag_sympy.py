@@ -9,6 +9,11 @@ EXPRESSIONS = {
         "Mul(Rational(1, 2), Symbol('A', positive=True), Symbol('C_D', positive=True), "
         "Pow(Symbol('V', real=True), Integer(2)), Symbol('rho_a', positive=True))"
     ),
+    'fall_start_time': (
+        "Mul(Pow(Symbol('g', positive=True), Integer(-1)), Symbol('v_t', positive=True), "
+        "atanh(Mul(Pow(Symbol('v_t', positive=True), Integer(-1)), Symbol('w_b', "
+        'positive=True))))'
+    ),
     'fall_time': (
         "Mul(Pow(Symbol('g', positive=True), Integer(-1)), Symbol('v_t', positive=True), "
         "log1p(Add(expm1(Mul(Symbol('H', positive=True), Symbol('g', positive=True), "
@@ -71,6 +76,7 @@ EXPRESSIONS = {
 
 EQUATIONS = {
     'drag_force': '(drag)',
+    'fall_start_time': None,
     'fall_time': None,
     'fallen_distance': None,
     'falling_speed': None,
@@ -85,6 +91,7 @@ EQUATIONS = {
 
 DESCRIPTIONS = {
     'drag_force': 'Drag of frontal area A at speed V in air of density rho_a [N].',
+    'fall_start_time': 'Time a fall from rest takes to reach the downward speed w_b < v_t, with drag [s].',
     'fall_time': 'Time to fall a height H from rest, with drag [s].',
     'fallen_distance': 'Distance fallen a time t after a fall from rest began, with drag [m].',
     'falling_speed': 'Downward speed a time t after a fall from rest began, with drag [m/s].',
