@@ -204,11 +204,10 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
                 new, starts, end = accumulate(derivative(Y, None), y0, half, grid)
                 if scale is None:
                     scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
-                change = np.abs(new - Y)
+                worst = float(np.max(np.abs(new - Y) / scale))
                 Y = new
-                if (change <= tol * scale).all():
+                if worst <= tol:
                     return Y, starts, end
-                worst = float(np.max(change / scale))
                 # diverging, or contracting too slowly to finish: panel by panel instead
                 if not np.isfinite(worst) or (sweep > 4 and worst > 0.7 * last):
                     break

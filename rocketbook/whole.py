@@ -521,9 +521,14 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     sin_held = np.where(vertical, 1.0, np.sin(th_held))
     cos_held = np.where(vertical, 0.0, np.cos(th_held))
 
+    any_vertical, any_pad = bool(r["vertical"].any()), bool(pad.any())
+    turning = free3 & ~pad3
+
     def kinematics(V, th):
         if upright:
             return sin_held, cos_held
+        if not any_vertical:
+            return np.sin(th), np.cos(th)
         sin = np.where(vertical, 1.0, np.sin(th))
         cos = np.where(vertical, 0.0, np.cos(th))
         return sin, cos
@@ -540,12 +545,12 @@ def _motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
         sin, cos = kinematics(V, th)
         D = sgn * k * V * V
         dV = ((T - D) / mp - g * sin) * ts
-        if pad.any():
+        if any_pad:
             dV = np.where(pad3, 0.0, dV)
         if upright:
             return dV[..., None]
         with np.errstate(divide="ignore", invalid="ignore"):
-            dth = np.where(free3 & ~pad3, -g * cos / V * ts, 0.0)
+            dth = np.where(turning, -g * cos / V * ts, 0.0)
         return np.stack([dV, dth], axis=-1)
 
     floor = np.stack([np.maximum(np.abs(y0[:, V_]), (r["g"] * 1e-3)), np.ones(rows)], axis=1)
@@ -876,7 +881,7 @@ def _heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
     return w                                  # (rows, 4): Δt, ΔX, Δh (>0 up), ΔW
 
 
-GUESS_NODES = 8
+GUESS_NODES = 12
 
 
 def _landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max, iterations=6):
