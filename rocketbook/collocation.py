@@ -17,6 +17,10 @@ n-stage Gauss-Legendre Runge-Kutta method, of order 2n, with the panel as the st
 
 Quantities that nothing else depends on (time, position, the energy integrals) are passive:
 once the active ones have converged they are integrated once with the same matrices.
+
+A batch may hold two rules (``PairedRule``: the fine and the coarse rule of the error
+estimate, the coarse one laid out on the fine one's slots by ``PaddedRule``); every function
+here applies each row's own rule.
 """
 from __future__ import annotations
 

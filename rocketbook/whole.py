@@ -15,8 +15,11 @@ segment and its end state; a phase an option switches off is absent (empty):
 3. air pulse (``air_pulse``): the air left in the bottle vents, choked, then subsonic, until it
    is back at p_atm: chapter 5's gas rocket with the consistent exit work and pressure
    thrust, started from the end of the water phase (chapter 8);
-4. coast: drag and gravity only; vertical coasts in closed form (chapter 9), slanted ones by
-   collocation in time.
+4. coast: drag and gravity only; vertical coasts in closed form (chapter 9: the rise, and
+   the fall, also from a downward speed at burnout), slanted ones by quadrature over the
+   heading with chapter 9's hodograph, the landing by Newton's method; a descent that turns
+   vertical before it lands, and the sampled path of a single flight, by collocation in
+   time.
 
 The motion in every phase: speed V along the heading θ,
 dV/dt = (T - D)/M - g sin θ, D = ½ ρ_a C_D A V|V|; the heading is held at ``launch_angle``
@@ -30,8 +33,10 @@ the motion (V, θ) is solved over it by spectral collocation (``rocketbook.collo
 all rockets of a batch at once, and time, position and the energy integrals follow by
 quadrature.  The substitutions of ``rocketbook.water`` and ``rocketbook.gas`` remove the
 square-root ends of the jets (x = x_e - w², ρ = ρ_b + w²).  Every phase is solved with 16 and
-with 12 nodes per panel; their difference is the error estimate, and the panels are halved
-until it is below ``TOLERANCE`` for every rocket of the batch (``Flight.error_estimate``).
+with 12 nodes per panel (10 and 8 from a tolerance of ``LOOSE`` up), both in one batch of
+twice the rows (``collocation.PairedRule``); their difference is the error estimate, and the
+panels are halved until it is below ``TOLERANCE`` for every rocket of the batch
+(``Flight.error_estimate``).
 tests/test_whole.py checks the results against ``rocketbook.reference.whole_flight_solve_ivp``
 (an independent time-stepping solution) over random rockets and every option.
 
