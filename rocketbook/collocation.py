@@ -171,8 +171,8 @@ def _panel_integrals(G, grid):
         g = G[..., 0]
         return (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
     # nodes first: one matrix product for every row, panel and component
-    flat = np.ascontiguousarray(np.moveaxis(G, 2, 0)).reshape(n, -1)
-    local = np.moveaxis((grid.cumulative @ flat).reshape(n, rows, panels, k), 0, 2)
+    flat = np.ascontiguousarray(G.transpose(2, 0, 1, 3)).reshape(n, -1)
+    local = (grid.cumulative @ flat).reshape(n, rows, panels, k).transpose(1, 2, 0, 3)
     return local, (grid.weights @ flat).reshape(rows, panels, k)
 
 

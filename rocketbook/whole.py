@@ -1167,11 +1167,12 @@ def _fly(q, level, grid, describe, keep=False):
         Yv = seg["Y"]
         vz = Yv[..., V_] * np.where(q["vertical"][rws][:, None, None], 1.0,
                                     np.sin(Yv[..., TH]))
-        vz1 = seg["end"][:, V_] * _sin(_rows(q, rws), seg["end"])
+        upright = {"vertical": q["vertical"][rws]}
+        vz1 = seg["end"][:, V_] * _sin(upright, seg["end"])
         sel = lifted[rws] & ~found[rws] & ((vz < 0).any(axis=(1, 2)) | (vz1 < 0))
         if not sel.any():
             continue
-        vz0 = seg["start"][:, V_] * _sin(_rows(q, rws), seg["start"])
+        vz0 = seg["start"][:, V_] * _sin(upright, seg["start"])
         sig = _root_rows(sel, seg, vz, vz0, vz1, 0.0, rising=False)
         if "valid_to" in seg:
             # a turn of the speed ends the segment's valid part
