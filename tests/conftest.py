@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import fcntl
+import json
 import os
 import subprocess
 import sys
@@ -69,6 +70,8 @@ def chapter_notebooks(book_dir: Path = BOOK_DIR) -> list[Path]:
 
 
 BOOK_TEST_FILES = ("test_book.py", "test_browser.py", "test_pdf.py", "test_japanese.py")
+PRINTED_TEST_FILES = ("test_pdf.py",)
+BUILT, PRINTED = "the built book", "the printed book"
 
 
 @pytest.hookimpl(optionalhook=True)
@@ -76,9 +79,12 @@ def pytest_xdist_make_scheduler(config, log):
     """`pytest -n 2 --dist loadfile` (as `make test` runs it), with the book tests together.
 
     Each file is one unit of work, so all cells of a notebook run in one worker, in order, in
-    one kernel; test_book.py and test_browser.py form a single unit so the book is built once
-    and no second worker sits waiting on the build lock. (xdist's own `loadgroup` cannot be
-    used: it rewrites `item._nodeid`, which pytest 9.2 no longer reads.)
+    one kernel; test_book.py, test_browser.py and test_japanese.py form a single unit so the
+    book is built once and no second worker sits waiting on the build lock.  test_pdf.py,
+    which only reads the build, is a unit of its own handed out last: by then the build is
+    done, and the worker that is free first prints the book while the other one is still
+    in the browser (`_build_book` hands it the run's build).  (xdist's own `loadgroup`
+    cannot be used: it rewrites `item._nodeid`, which pytest 9.2 no longer reads.)
     """
     if config.getoption("dist", None) != "loadfile":
         return None
@@ -87,9 +93,16 @@ def pytest_xdist_make_scheduler(config, log):
     class BookScheduling(LoadFileScheduling):
         def _split_scope(self, nodeid: str) -> str:
             path = nodeid.split("::", 1)[0]
+            if path.endswith(PRINTED_TEST_FILES):
+                return PRINTED
             if path.endswith(BOOK_TEST_FILES):
-                return "the built book"
+                return BUILT
             return path
+
+        def _assign_work_unit(self, node) -> None:
+            if len(self.workqueue) > 1 and next(iter(self.workqueue)) == PRINTED:
+                self.workqueue.move_to_end(PRINTED)
+            super()._assign_work_unit(node)
 
     return BookScheduling(config, log)
 
@@ -109,12 +122,22 @@ def notebooks() -> list[Path]:
     return chapter_notebooks()
 
 
-def _build_book() -> BuiltBook:
+def _build_book(run: str | None = None) -> BuiltBook:
+    """The HTML build, once per run: ``run`` (the xdist run's id) lets a second worker take
+    the build another worker of the same run made, instead of building again over the pages
+    the first one's tests are reading."""
     env = dict(os.environ, PYTHONHASHSEED="0")
     HTML_DIR.parent.mkdir(parents=True, exist_ok=True)
+    result = HTML_DIR.parent / ".build-result.json"
     # One build at a time, even across pytest-xdist workers.
     with open(HTML_DIR.parent / ".build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
+        if run is not None and result.is_file():
+            done = json.loads(result.read_text())
+            if done["run"] == run:
+                return BuiltBook(BOOK_DIR, HTML_DIR, done["returncode"], done["log"],
+                                 done["seconds"])
+        result.unlink(missing_ok=True)
         start = time.monotonic()
         proc = subprocess.run(
             [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html",
@@ -127,12 +150,16 @@ def _build_book() -> BuiltBook:
             text=True,
         )
         seconds = time.monotonic() - start
+        if run is not None:
+            result.write_text(json.dumps(dict(run=run, returncode=proc.returncode,
+                                              log=proc.stdout, seconds=seconds)))
     return BuiltBook(BOOK_DIR, HTML_DIR, proc.returncode, proc.stdout, seconds)
 
 
 @pytest.fixture(scope="session")
-def built_book() -> BuiltBook:
-    return _build_book()
+def built_book(request) -> BuiltBook:
+    workerinput = getattr(request.config, "workerinput", None)
+    return _build_book(workerinput["testrunuid"] if workerinput else None)
 
 
 @pytest.fixture(scope="session")
