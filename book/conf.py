@@ -56,6 +56,10 @@ myst_heading_anchors = 3
 nb_execution_mode = "cache"
 nb_execution_raise_on_error = True
 nb_execution_timeout = 300
+# Chapter 17 sets 60 s in its notebook metadata ("mystnb": {"execution_timeout": 60}): a cell
+# that shows ipywidgets sometimes has its reply picked up only when the wait for it times out
+# (jupyter/nbclient#312, seen here as a 310 s chapter 17 in one build of six), so a short
+# timeout bounds that stall; the chapter's slowest cell takes a few seconds.
 nb_execution_in_temp = False  # cwd = book/, as under nbval and `make codegen`
 nb_execution_excludepatterns: list[str] = []
 # Whatever kernelspec a notebook names, run it in the venv's own kernel.
