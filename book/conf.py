@@ -262,6 +262,7 @@ def _untranslatable(app, doctree) -> None:
 
     for node in doctree.findall(nodes.math_block):
         node["translatable"] = False
+
     def in_safety_warning(node) -> bool:
         # rocketbook.safety's box: its numbers are rounded to 0.1 atm, stable, and a
         # Japanese teacher must be able to read it
@@ -278,13 +279,15 @@ def _untranslatable(app, doctree) -> None:
                     node["translatable"] = False
 
 
-def _exercise_title_transform():
+def _exercise_title_transforms():
     """sphinx-exercise builds an exercise's title ("Estimate: how fast is the jet?") from the
     directive's argument with no source, so Sphinx would neither extract nor translate it:
-    give it its MyST source back, before the Locale transform (priority 20)."""
+    give it its MyST source back, before the Locale transform (priority 20).  Returns the
+    two transforms and the doctree-resolved handler for the gettext builder."""
     from docutils import nodes
     from sphinx.transforms import SphinxTransform
-    from sphinx_exercise.nodes import exercise_subtitle
+    from sphinx_exercise.nodes import (exercise_enumerable_node, exercise_node,
+                                       exercise_subtitle, exercise_title)
 
     def myst(node) -> str:
         out = []
@@ -300,8 +303,6 @@ def _exercise_title_transform():
         return "".join(out)
 
     def give_source(document) -> None:
-        from sphinx_exercise.nodes import exercise_title
-
         for node in document.findall(exercise_title):
             node["translatable"] = False      # "Exercise 1.1" + the subtitle: not a message
         for node in document.findall(exercise_subtitle):
@@ -331,8 +332,6 @@ def _exercise_title_transform():
         for msg in doctree.get("rocketbook_exercise_titles", []):
             catalog.add(msg, MsgOrigin(doctree.get("source", docname), 1))
 
-    ExerciseTitleSource.resolved = staticmethod(resolved)
-
     class TranslatedExerciseInRegistry(SphinxTransform):
         """A solution's title repeats its exercise's, from the copy sphinx-exercise keeps
         in its registry, made before the Locale transform: refresh that copy after it, so
@@ -341,8 +340,6 @@ def _exercise_title_transform():
         default_priority = 30
 
         def apply(self, **kwargs) -> None:
-            from sphinx_exercise.nodes import exercise_enumerable_node, exercise_node
-
             registry = getattr(self.env, "sphinx_exercise_registry", {})
             kinds = (exercise_enumerable_node, exercise_node)
             for node in self.document.findall(lambda n: isinstance(n, kinds)):
@@ -350,9 +347,7 @@ def _exercise_title_transform():
                 if entry is not None and entry.get("docname") == self.env.docname:
                     entry["node"] = node.deepcopy()
 
-    ExerciseTitleSource.registry_refresh = TranslatedExerciseInRegistry
-
-    return ExerciseTitleSource
+    return ExerciseTitleSource, TranslatedExerciseInRegistry, resolved
 
 
 # Sphinx parses each translated paragraph (a catalogue's msgstr) as a document of its own,
@@ -406,12 +401,10 @@ def setup(app):
     app.connect("doctree-read", _paper_equation_numbers)
     app.connect("doctree-read", _untranslatable)
     _glue_in_translations()
-    exercise_titles = _exercise_title_transform()
-    app.add_transform(exercise_titles)
-    app.add_transform(exercise_titles.registry_refresh)
-    for transform in _heading_slugs_transforms():
+    title_source, title_in_registry, titles_to_catalogue = _exercise_title_transforms()
+    for transform in (title_source, title_in_registry, *_heading_slugs_transforms()):
         app.add_transform(transform)
-    app.connect("doctree-resolved", exercise_titles.resolved)
+    app.connect("doctree-resolved", titles_to_catalogue)
     # after Sphinx's own figure numbering (the toctree collector, priority 500)
     app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)
     return {"parallel_read_safe": False, "parallel_write_safe": True}

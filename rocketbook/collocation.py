@@ -101,27 +101,17 @@ def first_rule(grid):
     return grid.first if isinstance(grid, PairedRule) else grid
 
 
-def _halves(grid, *arrays):
-    c = grid.split
-    return [a[:c] for a in arrays], [a[c:] for a in arrays]
-
-
-def _weights(grid, rows: int) -> np.ndarray:
-    """The quadrature weights of every row's rule, (rows, n); (1, n) for one rule."""
+def _by_rule(grid, fn, *arrays):
+    """``fn(rule, *arrays)`` for the rows of each rule of the batch, joined again by rows
+    (``fn`` returns one array or a tuple of them)."""
     if not isinstance(grid, PairedRule):
-        return grid.weights[None, :]
+        return fn(grid, *arrays)
     c = grid.split
-    return np.concatenate([np.broadcast_to(grid.first.weights, (c, grid.n)),
-                           np.broadcast_to(grid.second.weights, (rows - c, grid.n))])
-
-
-def _legendre(values: np.ndarray, grid) -> np.ndarray:
-    """Legendre coefficients (rows, n) of each row's interpolant from its node values."""
-    if isinstance(grid, PairedRule):
-        (v1,), (v2,) = _halves(grid, values)
-        return np.concatenate([v1 @ grid.first.coefficients.T,
-                               v2 @ grid.second.coefficients.T])
-    return values @ grid.coefficients.T
+    one = fn(grid.first, *(a[:c] for a in arrays))
+    two = fn(grid.second, *(a[c:] for a in arrays))
+    if isinstance(one, tuple):
+        return tuple(np.concatenate(pair) for pair in zip(one, two))
+    return np.concatenate([one, two])
 
 
 def nodes(edges: np.ndarray, grid) -> tuple[np.ndarray, np.ndarray]:
@@ -129,19 +119,18 @@ def nodes(edges: np.ndarray, grid) -> tuple[np.ndarray, np.ndarray]:
     (rows, panels)."""
     half = (edges[:, 1:] - edges[:, :-1]) / 2
     mid = (edges[:, 1:] + edges[:, :-1]) / 2
-    if isinstance(grid, PairedRule):
-        (m1, h1), (m2, h2) = _halves(grid, mid, half)
-        return np.concatenate([m1[..., None] + h1[..., None] * grid.first.nodes,
-                               m2[..., None] + h2[..., None] * grid.second.nodes]), half
-    return mid[..., None] + half[..., None] * grid.nodes, half
+    return _by_rule(grid, lambda rule, m, h: m[..., None] + h[..., None] * rule.nodes,
+                    mid, half), half
 
 
 def quadrature(F: np.ndarray, half: np.ndarray, grid) -> np.ndarray:
     """The integral over the whole phase of values F (rows, panels, n, ...) given at the
     nodes: (rows, ...)."""
-    w = half[..., None] * _weights(grid, F.shape[0])[:, None, :]
-    w = w.reshape(w.shape + (1,) * (F.ndim - 3))
-    return (F * w).sum(axis=(1, 2))
+    def one(rule, F, half):
+        w = (half[..., None] * rule.weights).reshape(F.shape[:3] + (1,) * (F.ndim - 3))
+        return (F * w).sum(axis=(1, 2))
+
+    return _by_rule(grid, one, F, half)
 
 
 def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
@@ -150,20 +139,14 @@ def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     the end of the phase (rows, k)."""
     rows, panels, n, k = G.shape
     G = G * half[..., None, None]
-    if isinstance(grid, PairedRule):
-        c = grid.split
-        (l1, t1), (l2, t2) = _panel_integrals(G[:c], grid.first), _panel_integrals(G[c:],
-                                                                                 grid.second)
-        local, totals = np.concatenate([l1, l2]), np.concatenate([t1, t2])
-    else:
-        local, totals = _panel_integrals(G, grid)
+    local, totals = _by_rule(grid, _panel_integrals, G)
     ends = y0[:, None, :] + np.cumsum(totals, axis=1)
     starts = ends - totals
     local += starts[:, :, None, :]
     return local, starts, ends[:, -1, :]
 
 
-def _panel_integrals(G, grid):
+def _panel_integrals(grid, G):
     """The integrals of G (rows, panels, n, k; the panels' half-widths included) from each
     panel's start to its nodes, and over each whole panel (rows, panels, k)."""
     rows, panels, n, k = G.shape
@@ -259,11 +242,7 @@ def interpolate(values: np.ndarray, edges: np.ndarray, sigma: np.ndarray, grid):
     with np.errstate(invalid="ignore", divide="ignore"):
         xi = np.where(b > a, 2 * (sigma - a) / (b - a) - 1, 0.0)
     rows = np.arange(values.shape[0])
-    if isinstance(grid, PairedRule):
-        (x1,), (x2,) = _halves(grid, xi)
-        basis = np.concatenate([grid.first.interpolation(x1), grid.second.interpolation(x2)])
-    else:
-        basis = grid.interpolation(xi)                      # (rows, n)
+    basis = _by_rule(grid, lambda rule, x: rule.interpolation(x), xi)     # (rows, n)
     return np.einsum("rn,rnk->rk", basis, values[rows, panel])
 
 
@@ -294,7 +273,8 @@ def first_root(values: np.ndarray, start: np.ndarray, end: np.ndarray, edges: np
     a = np.take_along_axis(edges, panel[:, None], 1)[:, 0]
     b = np.take_along_axis(edges, panel[:, None] + 1, 1)[:, 0]
     width = np.where(b > a, b - a, 1.0)
-    coef = _legendre(values[np.arange(rows), panel], grid)
+    coef = _by_rule(grid, lambda rule, v: v @ rule.coefficients.T,
+                    values[np.arange(rows), panel])
     dcoef = _leg.legder(coef.T).T
     t0 = np.nan_to_num(target)
 

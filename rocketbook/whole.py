@@ -896,7 +896,6 @@ def _landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max, iterations=6):
     hodograph's F(θ) = secθ tanθ + ln(secθ + tanθ) is sinh ψ cosh ψ + ψ, an entire
     function, and dh/dψ = -(u²/g) sinh ψ cosh ψ tends to a constant as the fall turns
     vertical, so one panel does where θ needs panels graded towards -90°."""
-    from .integrate import gauss_grid
     dr = _gen()[3]
     rule = gauss_grid(GUESS_NODES)
     x = np.append(rule.nodes, -1.0)                # and the lower end, for the slope
@@ -1037,8 +1036,9 @@ def _event(y, sin=None):
                 downrange=y[:, X_])
 
 
-def _sin(q, y):
-    return np.where(q["vertical"], 1.0, np.sin(y[:, TH]))
+def _sin(vertical, y):
+    """sin θ of states y (rows, 8); 1 for the ``vertical`` rows."""
+    return np.where(vertical, 1.0, np.sin(y[:, TH]))
 
 
 def _fly(q, level, grid, describe, keep=False):
@@ -1089,7 +1089,7 @@ def _fly(q, level, grid, describe, keep=False):
     ev["burnout"] = y.copy()
     # 4. the coast
     m = _coast_mass(q)
-    sin_b = _sin(q, y)
+    sin_b = _sin(q["vertical"], y)
     vz_b = y[:, V_] * sin_b
     on_rail = lifted & ~q["vertical"] & (y[:, S_] < q["rail"])
     if on_rail.any():
@@ -1167,12 +1167,11 @@ def _fly(q, level, grid, describe, keep=False):
         Yv = seg["Y"]
         vz = Yv[..., V_] * np.where(q["vertical"][rws][:, None, None], 1.0,
                                     np.sin(Yv[..., TH]))
-        upright = {"vertical": q["vertical"][rws]}
-        vz1 = seg["end"][:, V_] * _sin(upright, seg["end"])
+        vz1 = seg["end"][:, V_] * _sin(q["vertical"][rws], seg["end"])
         sel = lifted[rws] & ~found[rws] & ((vz < 0).any(axis=(1, 2)) | (vz1 < 0))
         if not sel.any():
             continue
-        vz0 = seg["start"][:, V_] * _sin(upright, seg["start"])
+        vz0 = seg["start"][:, V_] * _sin(q["vertical"][rws], seg["start"])
         sig = _root_rows(sel, seg, vz, vz0, vz1, 0.0, rising=False)
         if "valid_to" in seg:
             # a turn of the speed ends the segment's valid part
