@@ -1,12 +1,14 @@
 # rocketbook — every target works without an activated virtualenv.
 # .venv is bootstrapped from environment.txt on first use and rebuilt only when it is
-# missing or environment.txt is newer than its stamp.
+# missing or environment.txt is newer than its stamp; the package (pyproject.toml, editable)
+# and the chapters' kernel (tools/kernel.py) are reinstalled when they change.
 
 SHELL   := /bin/bash
 PYTHON3 ?= python3
 VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.rocketbook-stamp
+READY   := $(VENV)/.rocketbook-ready
 
 # Deterministic SymPy output (set iteration order) for every target.
 export PYTHONHASHSEED := 0
@@ -14,6 +16,7 @@ export PYTHONHASHSEED := 0
 # `rocketbook` (or `python3`) can shadow the venv's own; use the new platformdirs paths.
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
+# What the chapters' kernel sees is decided by tools/kernel.py, not by the caller's shell.
 
 .PHONY: all venv book book-ja pdf test fuzz lab codegen bench clean help
 
@@ -30,20 +33,24 @@ help:
 	@echo "make bench    performance benchmark (python -m rocketbook.bench)"
 	@echo "make clean    remove .venv, the build and caches"
 
-venv: $(STAMP)
+venv: $(READY)
 
+# The pinned packages (setuptools, the build backend, among them).
 $(STAMP): environment.txt
 	rm -rf $(VENV)
 	$(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install --upgrade pip
 	$(PY) -m pip install -r environment.txt
-	$(PY) -m ipykernel install --sys-prefix --name rocketbook --display-name "Python (rocketbook)"
-	$(PY) -c "import sysconfig, pathlib; pathlib.Path(sysconfig.get_paths()['purelib'], 'rocketbook-repo.pth').write_text('$(CURDIR)\n')"
-	@# Build Matplotlib's font cache now, or its first-use notice lands on a notebook's stderr.
-	MPLBACKEND=Agg $(PY) -c "import matplotlib.pyplot"
 	touch $(STAMP)
 
-book: $(STAMP)
+# The package, editable, with no dependency resolved afresh; the chapters' kernel, its
+# environment and Matplotlib's font cache in it (tools/kernel.py).
+$(READY): $(STAMP) pyproject.toml tools/kernel.py
+	$(PY) -m pip install --no-deps --no-build-isolation --quiet -e .
+	$(PY) tools/kernel.py --install
+	touch $(READY)
+
+book: $(READY)
 	$(PY) -m sphinx -W --keep-going -b html book book/_build/html
 	@echo
 	@echo "The book is built. Open: $(CURDIR)/book/_build/html/index.html"
@@ -54,7 +61,7 @@ book: $(STAMP)
 # Untranslated or fuzzy messages fall back to English; the English build is untouched.
 # (-E: the messages are read afresh every time, or a stale environment would drop
 # messages from the templates and sphinx-intl would mark their translations obsolete.)
-book-ja: $(STAMP)
+book-ja: $(READY)
 	$(PY) -m sphinx -W --keep-going -E -b gettext book book/_build/gettext
 	$(VENV)/bin/sphinx-intl update -p book/_build/gettext -l ja -d book/locales --line-width -1
 	$(PY) -m sphinx -W --keep-going -b html -D language=ja book book/_build/html-ja
@@ -63,26 +70,26 @@ book-ja: $(STAMP)
 
 # One PDF for printing: Sphinx's single-page HTML, printed by headless Chromium (Debian's
 # /usr/bin/chromium, as the browser tests use); math typeset by the build's own MathJax.
-pdf: $(STAMP)
+pdf: $(READY)
 	$(PY) -m sphinx -W --keep-going -b singlehtml -d book/_build/html/.doctrees book book/_build/singlehtml
 	$(PY) tools/print_pdf.py book/_build/singlehtml book/_build/rocketbook.pdf
 	@echo "The PDF is built: $(CURDIR)/book/_build/rocketbook.pdf"
 
-test: $(STAMP)
+test: $(READY)
 	$(PY) -m pytest -n 2 --dist loadfile
 
 # The property tests of the accuracy contract, many random examples instead of the fixed set
 # `make test` runs; hypothesis keeps what it finds in .hypothesis/ and replays it next time.
-fuzz: $(STAMP)
+fuzz: $(READY)
 	HYPOTHESIS_PROFILE=fuzz $(PY) -m pytest -n 2 tests/test_properties.py
 
-lab: $(STAMP)
+lab: $(READY)
 	$(VENV)/bin/jupyter lab --notebook-dir=book $(if $(filter 0,$(shell id -u)),--allow-root)
 
-codegen: $(STAMP)
+codegen: $(READY)
 	ROCKETBOOK_CODEGEN=write $(PY) tools/execute_notebooks.py --contains 'codegen.module(' book
 
-bench: $(STAMP)
+bench: $(READY)
 	$(PY) -m rocketbook.bench
 
 clean:

@@ -9,7 +9,12 @@ from __future__ import annotations
 
 import re
 import shutil
+import sys
 from pathlib import Path
+
+# tools/: the chapters' kernel (kernel.py) and the execution cache (execution.py)
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+import execution  # noqa: E402
 
 # -- Project -------------------------------------------------------------------------------
 project = "rocketbook: the physics of water and air rockets"
@@ -54,6 +59,10 @@ myst_dmath_double_inline = True
 myst_heading_anchors = 3
 
 nb_execution_mode = "cache"
+# One cache for every builder, kept under the fingerprint of the kernel's environment, the
+# pinned packages and the package's code (tools/execution.py): nothing made by other code or
+# in another environment is served.  `make test` fills it from its nbval run.
+nb_execution_cache_path = str(execution.cache_dir(Path(__file__).resolve().parent))
 nb_execution_raise_on_error = True
 nb_execution_timeout = 300
 # Chapter 17 sets 60 s in its notebook metadata ("mystnb": {"execution_timeout": 60}): a cell
@@ -394,7 +403,34 @@ def _singlehtml_visitors(app) -> None:
         single.setdefault(node, visitors)
 
 
+# -- Figures that did not appear -----------------------------------------------------------
+def _refuse_undrawn_figures() -> None:
+    """Check every chapter's outputs, executed now or served by the cache, before they are
+    rendered: a figure shown as text ("<Figure size ...>", what a non-inline backend makes
+    of it) would otherwise pass silently, or surface only as `undefined label` warnings of
+    the glued figures.  The refused execution is evicted, so the next build runs it again."""
+    from myst_nb.core.execute.cache import NotebookClientCache
+    from sphinx.errors import SphinxError
+
+    class FigureNotDrawn(SphinxError):
+        category = "Figure not drawn"
+
+    start = NotebookClientCache.start_client
+
+    def start_checked(self):
+        start(self)
+        problems = execution.undrawn_figures(self.notebook)
+        if problems:
+            execution.evict(Path(self.nb_config.execution_cache_path), self.notebook)
+            raise FigureNotDrawn(execution.refusal(str(self.path), problems))
+
+    if not getattr(start, "checks_figures", False):
+        start_checked.checks_figures = True
+        NotebookClientCache.start_client = start_checked
+
+
 def setup(app):
+    _refuse_undrawn_figures()
     app.connect("config-inited", _japanese_prompts, priority=100)  # before the extensions read them
     app.connect("builder-inited", _singlehtml_visitors)
     app.connect("build-finished", _copy_packaged_static)

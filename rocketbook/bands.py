@@ -77,10 +77,30 @@ def nominal_values(uncertainties: dict) -> dict:
 def predict(rocket, quantity: str, mapping, values: dict,
             tolerance: float = 1e-7) -> np.ndarray:
     """``quantity`` of ``rocket`` with the inputs ``values`` (name -> array or number)
-    mapped by ``mapping(**values)`` onto its parameters: one ``rb.sweep``."""
+    mapped by ``mapping(**values)`` onto its parameters: one ``rb.sweep``.
+
+    Rockets with bit-identical parameters are flown once (one row of the sweep, in the
+    order of their first appearance), so equal inputs give bit-identical predictions
+    wherever they appear and however many rockets are flown with them: the same rocket at
+    another row or in a batch of another size goes through matrix products of other
+    shapes, which a BLAS kernel may round differently by an ulp."""
     from .sweep import sweep
 
-    return sweep(rocket, quantity=quantity, tolerance=tolerance, **mapping(**values))
+    params = mapping(**values)
+    given = [k for k, v in params.items() if v is not None]
+    if not given:
+        return sweep(rocket, quantity=quantity, tolerance=tolerance, **params)
+    arrays = np.broadcast_arrays(*(np.asarray(params[k], dtype=float) for k in given))
+    shape = arrays[0].shape
+    table = np.ascontiguousarray(np.stack([a.ravel() for a in arrays], axis=1))
+    keys = table.view(np.dtype((np.void, table.dtype.itemsize * table.shape[1])))[:, 0]
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    order = np.argsort(first)                   # the distinct rows, first appearance first
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    distinct = dict(params, **{k: table[first[order], i] for i, k in enumerate(given)})
+    out = sweep(rocket, quantity=quantity, tolerance=tolerance, **distinct)
+    return out[rank[inverse.ravel()]].reshape(shape)
 
 
 def monte_carlo(rocket, quantity: str, uncertainties: dict, mapping, n: int = 400,

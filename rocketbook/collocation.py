@@ -45,8 +45,9 @@ PICARD_MAX = 400
 class PaddedRule:
     """The m-node Gauss-Legendre rule laid out on n > m slots: the last node repeated, with
     zero weight and no say in the interpolant, so that arrays keep the fine rule's shape.
-    The repeated slots carry the same value as the last node, so a search along the nodes
-    (``first_root``) sees nothing new; a flight under it is the m-node flight to rounding."""
+    The repeated slots carry the same value as the last node (``accumulate`` copies it
+    there), so a search along the nodes (``first_root``) sees nothing new; a flight under it
+    is the m-node flight to rounding."""
 
     def __init__(self, m: int, n: int):
         from .integrate import gauss_grid
@@ -152,11 +153,18 @@ def _panel_integrals(grid, G):
     rows, panels, n, k = G.shape
     if k == 1:
         g = G[..., 0]
-        return (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
-    # nodes first: one matrix product for every row, panel and component
-    flat = np.ascontiguousarray(G.transpose(2, 0, 1, 3)).reshape(n, -1)
-    local = (grid.cumulative @ flat).reshape(n, rows, panels, k).transpose(1, 2, 0, 3)
-    return local, (grid.weights @ flat).reshape(rows, panels, k)
+        local, total = (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
+    else:
+        # nodes first: one matrix product for every row, panel and component
+        flat = np.ascontiguousarray(G.transpose(2, 0, 1, 3)).reshape(n, -1)
+        local = (grid.cumulative @ flat).reshape(n, rows, panels, k).transpose(1, 2, 0, 3)
+        total = (grid.weights @ flat).reshape(rows, panels, k)
+    if isinstance(grid, PaddedRule):
+        # The repeated slots hold the last node's integral by construction: copied, since
+        # the product computes each slot's row of equal coefficients in an order the BLAS
+        # kernel chooses (on some CPUs an ulp apart), and first_root must see no new value.
+        local[:, :, grid.m:, :] = local[:, :, grid.m - 1:grid.m, :]
+    return local, total
 
 
 GLOBAL_SWEEPS = 80

@@ -1,10 +1,14 @@
-"""Measured data shipped with the book (``data/``), and readers for it.
+"""Measured data shipped with the package (``rocketbook/measured/``), and readers for it.
 
-- ``data/cu-static-thrust/``: six static-thrust tests of a 2-litre water rocket (University
+The data are package data: ``DATA_DIR`` is the ``measured`` folder beside this module, the
+one path to them whether the package runs from this repository (the editable install of
+the Makefile) or is installed from a wheel (pyproject.toml ships the folder).
+
+- ``measured/cu-static-thrust/``: six static-thrust tests of a 2-litre water rocket (University
   of Colorado Boulder aerospace course lab, 2018-03-12): ``static_tests()``.
-- ``data/cu-static-thrust-multiyear/``: 27 more tests of the same set-up, 2016–2020, gzipped,
+- ``measured/cu-static-thrust-multiyear/``: 27 more tests of the same set-up, 2016–2020, gzipped,
   with ``sources.csv`` (all 105 tests found and where): ``multiyear_static_tests()``.
-- ``data/cu-windtunnel-drag/``: seven wind-tunnel runs of finned 2 L rockets:
+- ``measured/cu-windtunnel-drag/``: seven wind-tunnel runs of finned 2 L rockets:
   ``wind_tunnel_runs()``.
 
 Each static file: ``%`` header lines (water mass, gauge pressure, temperature, comment,
@@ -22,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-DATA_DIR = Path(__file__).resolve().parent.parent / "data"
+DATA_DIR = Path(__file__).resolve().parent / "measured"
 LBF = 4.448222          # N per pound-force
 PSI = 6894.757          # Pa per psi
 SAMPLE_RATE = 1652.0    # Hz
@@ -118,7 +122,7 @@ def static_tests(directory=None) -> list[StaticTest]:
 
 
 def multiyear_static_tests(directory=None) -> list[StaticTest]:
-    """The 27 tests of 2016–2020 (``data/cu-static-thrust-multiyear/raw``), by year then name."""
+    """The 27 tests of 2016–2020 (``measured/cu-static-thrust-multiyear/raw``), by year then name."""
     directory = (DATA_DIR / "cu-static-thrust-multiyear" if directory is None
                  else Path(directory))
     tests = [load_static_test(p) for p in sorted((directory / "raw").glob("*.txt.gz"))]
@@ -197,7 +201,7 @@ def load_tunnel_run(path) -> TunnelRun:
 
 
 def wind_tunnel_runs(directory=None) -> list[TunnelRun]:
-    """The seven runs of ``data/cu-windtunnel-drag/raw``, by name."""
+    """The seven runs of ``measured/cu-windtunnel-drag/raw``, by name."""
     directory = DATA_DIR / "cu-windtunnel-drag" if directory is None else Path(directory)
     return [load_tunnel_run(p) for p in sorted((directory / "raw").iterdir())
             if p.suffix in (".txt", ".csv")]

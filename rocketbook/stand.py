@@ -213,7 +213,7 @@ def static_firing(rocket, duration: float = 1.5, lead: float = 0.1,
 STANDARD_TEST = dict(gauge_pressure=40 * 6894.757, water_mass=1.0, ambient_pressure=83.4e3,
                      bottle_volume=0.002, bottle_diameter=0.105, throat_diameter=0.021,
                      T0=284.0)
-"""The CU course's standard static test (data/cu-static-thrust*/README.md), SI units: every
+"""The CU course's standard static test (measured/cu-static-thrust*/README.md), SI units: every
 header says 40 psi gauge and 1000 g of water; a 2 L bottle of 10.5 cm with a 2.1 cm throat;
 Boulder's air, about 83.4 kPa; T0 about the tests' mean (their headers' values are not to be
 trusted)."""

@@ -1,4 +1,4 @@
-"""Drag coefficients from the wind-tunnel runs (``data/cu-windtunnel-drag``).
+"""Drag coefficients from the wind-tunnel runs (``measured/cu-windtunnel-drag``).
 
 The sting balance reads the axial force ``A`` of the rocket at each speed step, offset by an
 unknown tare ``A0`` (the balance's zero, the sting's own load):

@@ -38,6 +38,12 @@ _hypothesis_settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 os.environ.setdefault("PYTHONHASHSEED", "0")
 os.environ.setdefault("JUPYTER_PREFER_ENV_PATH", "1")
 
+# Every kernel and build of this run is started from a shell that asks Matplotlib for a
+# non-inline backend, as headless machines often do: the chapters must draw every figure
+# all the same (tools/kernel.py decides their environment), and tests/test_book.py checks
+# that they did.
+os.environ["MPLBACKEND"] = "Agg"
+
 REPO_ROOT = Path(__file__).resolve().parent.parent
 # tools/ (the notebook runner, the catalogue checker, headless Chromium) for the tests
 sys.path.insert(0, str(REPO_ROOT / "tools"))
@@ -69,22 +75,43 @@ def chapter_notebooks(book_dir: Path = BOOK_DIR) -> list[Path]:
     return sorted(book_dir.glob("*.ipynb"))
 
 
-BOOK_TEST_FILES = ("test_book.py", "test_browser.py", "test_pdf.py", "test_japanese.py")
-PRINTED_TEST_FILES = ("test_pdf.py",)
-BUILT, PRINTED = "the built book", "the printed book"
+BUILT, JAPANESE, PRINTED = "the built book", "the Japanese edition", "the printed book"
+UNITS = {"test_book.py": BUILT, "test_browser.py": BUILT, "test_japanese.py": JAPANESE,
+         "test_pdf.py": PRINTED}
+"""Test files that build the book, as units of work: they start once every chapter has been
+executed (by nbval, into the execution cache), so no build runs a chapter again."""
+HELD = (BUILT, JAPANESE, PRINTED)
+
+
+def _unit(nodeid: str) -> str:
+    path = nodeid.split("::", 1)[0]
+    return UNITS.get(path.rsplit("/", 1)[-1], path)
+
+
+def _rank(nodeid: str) -> int:
+    unit = _unit(nodeid)
+    if unit.endswith(".ipynb"):
+        return 0
+    return 2 + HELD.index(unit) if unit in HELD else 1
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Without xdist too: the chapters first, then the other tests, then the builds."""
+    items.sort(key=lambda item: _rank(item.nodeid))
 
 
 @pytest.hookimpl(optionalhook=True)
 def pytest_xdist_make_scheduler(config, log):
-    """`pytest -n 2 --dist loadfile` (as `make test` runs it), with the book tests together.
+    """`pytest -n 2 --dist loadfile` (as `make test` runs it), each chapter executed once.
 
     Each file is one unit of work, so all cells of a notebook run in one worker, in order, in
-    one kernel; test_book.py, test_browser.py and test_japanese.py form a single unit so the
-    book is built once and no second worker sits waiting on the build lock.  test_pdf.py,
-    which only reads the build, is a unit of its own handed out last: by then the build is
-    done, and the worker that is free first prints the book while the other one is still
-    in the browser (`_build_book` hands it the run's build).  (xdist's own `loadgroup`
-    cannot be used: it rewrites `item._nodeid`, which pytest 9.2 no longer reads.)
+    one kernel.  The chapters go first: nbval executes each, and tests/execution_cache.py
+    puts it into the book's execution cache.  The builds (`UNITS`) wait until every chapter
+    is done, then render from the cache: the HTML book with the browser tests, the Japanese
+    edition beside it on the other worker, and the PDF once the HTML build is there (it
+    prints that build, `_build_book`).  The other test files fill whatever a worker would
+    otherwise wait for.  (xdist's own `loadgroup` cannot be used: it rewrites
+    `item._nodeid`, which pytest 9.2 no longer reads.)
     """
     if config.getoption("dist", None) != "loadfile":
         return None
@@ -92,17 +119,56 @@ def pytest_xdist_make_scheduler(config, log):
 
     class BookScheduling(LoadFileScheduling):
         def _split_scope(self, nodeid: str) -> str:
-            path = nodeid.split("::", 1)[0]
-            if path.endswith(PRINTED_TEST_FILES):
-                return PRINTED
-            if path.endswith(BOOK_TEST_FILES):
-                return BUILT
-            return path
+            return _unit(nodeid)
+
+        def _state(self, scope: str) -> tuple[bool, bool]:
+            """(some test of scope done, every test of it done); a scope still queued or
+            not collected has neither."""
+            if scope in self.workqueue:
+                return False, False
+            for work in self.assigned_work.values():
+                if scope in work:
+                    done = work[scope].values()
+                    return any(done), all(done)
+            return False, True
+
+        def _next_scope(self) -> str | None:
+            queued = list(self.workqueue)
+            for scope in queued:
+                if scope.endswith(".ipynb"):
+                    return scope
+            chapters = [s for s in self.collection_scopes if s.endswith(".ipynb")]
+            if all(self._state(s)[1] for s in chapters):
+                for scope in HELD:
+                    # the PDF prints the HTML build: not before that build has started
+                    if scope in self.workqueue and (
+                            scope != PRINTED or BUILT not in self.collection_scopes
+                            or self._state(BUILT)[0]):
+                        return scope
+            return next((s for s in queued if s not in HELD), None)
+
+        @property
+        def collection_scopes(self) -> set[str]:
+            if getattr(self, "_scopes", None) is None:
+                self._scopes = {self._split_scope(nodeid) for nodeid in self.collection}
+            return self._scopes
 
         def _assign_work_unit(self, node) -> None:
-            if len(self.workqueue) > 1 and next(iter(self.workqueue)) == PRINTED:
-                self.workqueue.move_to_end(PRINTED)
-            super()._assign_work_unit(node)
+            scope = self._next_scope()
+            if scope is None:
+                return                      # idle until another node's test completes
+            work_unit = self.workqueue.pop(scope)
+            self.assigned_work.setdefault(node, {})[scope] = work_unit
+            collection = self.registered_collections[node]
+            node.send_runtest_some([collection.index(nodeid)
+                                    for nodeid, done in work_unit.items() if not done])
+
+        def mark_test_complete(self, node, item_index: int, duration: float = 0) -> None:
+            super().mark_test_complete(node, item_index, duration)
+            for other in self.nodes:
+                if other is not node and not self._pending_of(
+                        self.assigned_work.get(other, {})):
+                    self._reschedule(other)
 
     return BookScheduling(config, log)
 

@@ -88,6 +88,10 @@ def test_fixed_inputs_give_a_band_of_zero_width(course):
     rocket, mapping, unc = course
     fixed = {k: bands.Uncertain(u.nominal, u.nominal) for k, u in unc.items()}
     band = bands.monte_carlo(rocket, "apex_height", fixed, mapping, n=20, seed=0)
+    # exact by construction: the 20 draws of a range low = high are low + 0·u (bitwise the
+    # nominal), and bands.predict flies bit-identical parameter rows once, so the samples and
+    # the nominal are the same one-row sweep (not 20 rows against 1, whose matrix products a
+    # BLAS kernel may round differently); a percentile of equal values is that value
     assert band.width == 0.0 and band.low == band.nominal
 
 
@@ -102,6 +106,9 @@ def test_one_at_a_time_directions_and_dominant(course):
     # an input without uncertainty swings nothing
     unc2 = dict(unc, water_mass=bands.Uncertain(1.0, 1.0))
     sw2 = bands.one_at_a_time(rocket, "apex_height", unc2, mapping)
+    # exact by construction: its low and high rows are bit-identical, and bands.predict flies
+    # them as one row (two rows of one batch sit at different places in the collocation's
+    # matrix products, which a BLAS kernel may round differently)
     assert sw2["water_mass"][0] == sw2["water_mass"][1]
     assert sw2["gauge_pressure"] == pytest.approx(sw["gauge_pressure"], rel=1e-12)
 

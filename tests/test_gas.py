@@ -90,6 +90,12 @@ def test_sweep_matches_single_rockets_and_broadcasts():
     ps = np.linspace(2e5, 8e5, 7)
     h = rb.sweep(r, p0=ps)
     assert h.shape == (7,)
+    # A batch of 7 against single rockets: matrix products of other shapes (which a BLAS
+    # kernel may round differently), panels padded to the batch, turning points refined for
+    # the whole batch.  The two differ by the rounding of sums over 5 panels x 16 nodes (at
+    # worst ~80·1.1e-16 of V_b, doubled in the apex's V_b²/2g: 2e-14) and by the quadrature
+    # error of two panel layouts, which the error estimates put below 1e-15 here; 1e-13 is
+    # five times that worst case, and 10^4 below the accuracy contract (1e-9).
     for p, hp in zip(ps, h):
         assert hp == pytest.approx(r.replace(p0=float(p)).fly().apex.height, rel=1e-13)
     grid = rb.sweep(r, p0=ps, dry_mass=[[0.06], [0.1]])
@@ -255,6 +261,15 @@ def test_energy_balance_holds_along_the_flight(flight):
 def test_pressure_thrust_changes_only_the_thrust():
     base = rb.GasRocket().fly()
     pt = rb.GasRocket(pressure_thrust=True).fly()
+    # Exact by construction, not to rounding: the option enters only the thrust (the term
+    # (P_e - P_A)·S, exactly 0 once subsonic) and so the acceleration.  The nodes in ρ are
+    # the same: the panel edges come from ρ alone (both lift off at once, and the
+    # acceleration changes sign only while subsonic, where it is the same), and both
+    # flights meet the error estimate at the same level (the same panels: checked first).
+    # So t, the state at each ρ and the choke time come from the same operations on the
+    # same data, array shapes included, on any CPU.
+    panels = [f.method.rsplit(", estimated", 1)[0] for f in (base, pt)]
+    assert panels[0] == panels[1]
     for name in ("t", "pressure", "density", "temperature", "exhaust_velocity", "exit_density",
                  "exit_temperature", "exit_pressure", "choked", "kinetic_power", "work_power",
                  "internal_energy_power", "mass"):
@@ -271,6 +286,10 @@ def test_consistent_energy_changes_only_the_choked_blowdown():
     base = rb.GasRocket().fly()
     ce = rb.GasRocket(consistent_energy=True).fly()
     # the same start: same thrust, jet and exit state
+    # Not the same operations: at ρ = ρ0 the consistent P0·(ρ/ρ0)^γ is P0 exactly, the
+    # paper's (P0 + c)·1 - c (c ≈ 0.2 P0) within an ulp of P0 + c, i.e. ≈ 2e-16 of P0
+    # (elementwise, no product or sum).  The rest are the same formulas of (P, ρ), powers up
+    # to 3/2 of P: ≲ 5e-16; 1e-14 leaves a factor 20 and still fails on any real difference.
     for name in ("pressure", "density", "exhaust_velocity", "thrust", "exit_temperature",
                  "acceleration", "kinetic_power", "internal_energy_power"):
         assert getattr(ce, name)[0] == pytest.approx(getattr(base, name)[0], rel=1e-14), name
@@ -283,6 +302,10 @@ def test_consistent_energy_changes_only_the_choked_blowdown():
     assert ce.t[ce.choked].max() < base.t[base.choked].max()
     assert ce.apex.height < base.apex.height
     # a rocket that is never choked does not notice the option
+    # exact by construction: never choked, ρ_c = ρ0, so the choked phases have a zero
+    # Jacobian and add exact zeros whatever their state; the subsonic state has no
+    # consistent_energy term; the same data then go through the same operations (and the
+    # same error estimates give the same refinement level)
     low = solve(rb.GasRocket(p0=1.5e5))
     low_ce = solve(rb.GasRocket(p0=1.5e5, consistent_energy=True))
     for key in QUANTITIES:
@@ -296,6 +319,9 @@ def test_end_of_thrust_is_finite(flight):
     assert flight.pressure[-1] == pytest.approx(1e5, rel=1e-12)
     assert flight.exhaust_velocity[-1] < 1e-3 * flight.exhaust_velocity[0]
     assert flight.t[0] == 0 and np.all(np.diff(flight.t) > 0)
+    # t[-1] is the last panel's start (a cumulative sum) plus its running integral (Legendre
+    # coefficients); burnout.t the sum of the panels' weights·values (matrix products): other
+    # orders, each within ~P·1.1e-16 of the sum of P = 5 positive panel times; 1e-14 > 10x that
     assert flight.t[-1] == pytest.approx(flight.burnout.t, rel=1e-14)
     assert flight.height[-1] == pytest.approx(flight.burnout.height, rel=1e-12)
 

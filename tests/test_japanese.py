@@ -54,10 +54,11 @@ def test_the_checker_finds_what_it_checks():
 
 
 @pytest.fixture(scope="module")
-def gettext_build(built_html):
-    """The English text's messages now, read afresh (-E; after the English build, whose
-    execution cache it shares: book/_build/.jupyter_cache). The gettext builder cannot
-    share the HTML build's environment (Sphinx refuses: another versioning method)."""
+def gettext_build():
+    """The English text's messages now, read afresh (-E), the chapters' outputs from the
+    book's one execution cache (tools/execution.py; in `make test`, filled by nbval). The
+    gettext builder cannot share the HTML build's environment (Sphinx refuses: another
+    versioning method)."""
     proc = _sphinx("-E", "-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
     assert proc.returncode == 0, proc.stdout[-3000:]
     return BUILD / "gettext"
@@ -87,7 +88,7 @@ def test_catalogues_are_in_step_with_the_english_text(gettext_build):
 
 
 @pytest.fixture(scope="module")
-def built_ja(built_html):
+def built_ja():
     proc = _sphinx("-b", "html", "-D", "language=ja", str(BOOK_DIR), str(BUILD / "html-ja"))
     return proc, BUILD / "html-ja"
 

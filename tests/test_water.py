@@ -47,6 +47,8 @@ def test_differing_readings_differ_the_way_the_book_says(paper_flight):
     # The accurate solution flies faster and higher than the paper's Fig. 7 ...
     assert f.burnout.velocity > 17.5 and f.burnout.height > 1.25 and f.apex.height > 17.5
     # ... the end-of-burn state is the adiabat's at x = L, which the paper rounds:
+    # x = x_e - w² at the map's end (w from its ends): a few roundings of +, -, ·, √ (no
+    # product or sum whose order a CPU could change), ≲ 4 ulps of L; 1e-14 is ~45 ulps
     assert f.water_position[-1] == pytest.approx(r.length, rel=1e-14)
     assert 1.45e5 < f.pressure[-1] < 1.47e5                    # 1.46 atm, not 1.4
     assert 274.0 < f.temperature[-1] < 274.9                    # 1.4 °C, not 3 °C

@@ -99,6 +99,9 @@ def test_a_launch_tube_of_zero_length_changes_nothing():
     r = rb.WaterRocket(**FULL)
     no_tube = r.replace(launch_tube_area=1e-4)          # an area, but no length
     a, b = r.fly(), no_tube.fly()
+    # exact by construction: launch_tube_area is read only where launch_tube_length > 0
+    # (np.where(tube, ...) in whole.prepare, the tube phase for tube rows only), so both
+    # flights solve bit-identical prepared parameters, one row each, by the same operations
     assert b.apex.height == a.apex.height and b.landing.t == a.landing.t
     # a short tube's time is √(2 L_t / a): its effect vanishes like √L_t
     gains = [r.replace(launch_tube_area=1e-4, launch_tube_length=L).fly().apex.height
