@@ -71,7 +71,7 @@ book-ja: $(READY)
 # One PDF for printing: Sphinx's single-page HTML, printed by headless Chromium (Debian's
 # /usr/bin/chromium, as the browser tests use); math typeset by the build's own MathJax.
 pdf: $(READY)
-	$(PY) -m sphinx -W --keep-going -b singlehtml -d book/_build/html/.doctrees book book/_build/singlehtml
+	$(PY) -m sphinx -W --keep-going -b singlehtml book book/_build/singlehtml
 	$(PY) tools/print_pdf.py book/_build/singlehtml book/_build/rocketbook.pdf
 	@echo "The PDF is built: $(CURDIR)/book/_build/rocketbook.pdf"
 

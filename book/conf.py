@@ -429,8 +429,21 @@ def _refuse_undrawn_figures() -> None:
         NotebookClientCache.start_client = start_checked
 
 
+def _output_folder_per_builder(app) -> None:
+    """MyST-NB writes a build's executed notebooks, glue data and images to one folder beside
+    the output directory (_build/jupyter_execute), which every builder would share: two
+    builds at once (`make test` runs the HTML and the Japanese one side by side) would
+    rewrite each other's files under the pages reading them.  Each output directory gets
+    its own: _build/jupyter_execute/<html, html-ja, singlehtml, gettext>/."""
+    outdir = Path(app.outdir)
+    folder = outdir.parent / "jupyter_execute" / outdir.name
+    app.env.mystnb_config = app.env.mystnb_config.copy(output_folder=str(folder))
+
+
 def setup(app):
     _refuse_undrawn_figures()
+    # after MyST-NB's own configuration (builder-inited, priority 500)
+    app.connect("builder-inited", _output_folder_per_builder, priority=900)
     app.connect("config-inited", _japanese_prompts, priority=100)  # before the extensions read them
     app.connect("builder-inited", _singlehtml_visitors)
     app.connect("build-finished", _copy_packaged_static)

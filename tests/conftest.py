@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 import fcntl
-import json
 import os
 import subprocess
 import sys
@@ -81,6 +80,10 @@ UNITS = {"test_book.py": BUILT, "test_browser.py": BUILT, "test_japanese.py": JA
 """Test files that build the book, as units of work: they start once every chapter has been
 executed (by nbval, into the execution cache), so no build runs a chapter again."""
 HELD = (BUILT, JAPANESE, PRINTED)
+SLOWEST = ("test_properties.py", "test_pcbasic.py", "test_validation.py", "test_kernel.py",
+           "test_vv.py")
+"""The test files that take longest (46, 33, 19, 17 and 9 s of one worker here), handed out
+first of the others, so that none is left running alone at the end of the run."""
 
 
 def _unit(nodeid: str) -> str:
@@ -107,11 +110,11 @@ def pytest_xdist_make_scheduler(config, log):
     Each file is one unit of work, so all cells of a notebook run in one worker, in order, in
     one kernel.  The chapters go first: nbval executes each, and tests/execution_cache.py
     puts it into the book's execution cache.  The builds (`UNITS`) wait until every chapter
-    is done, then render from the cache: the HTML book with the browser tests, the Japanese
-    edition beside it on the other worker, and the PDF once the HTML build is there (it
-    prints that build, `_build_book`).  The other test files fill whatever a worker would
-    otherwise wait for.  (xdist's own `loadgroup` cannot be used: it rewrites
-    `item._nodeid`, which pytest 9.2 no longer reads.)
+    is done, then render from the cache, side by side: the HTML book with the browser tests,
+    the Japanese edition, the PDF (each builder with its own environment and output folder,
+    book/conf.py).  The other test files fill whatever a worker would otherwise wait for.
+    (xdist's own `loadgroup` cannot be used: it rewrites `item._nodeid`, which pytest 9.2
+    no longer reads.)
     """
     if config.getoption("dist", None) != "loadfile":
         return None
@@ -121,16 +124,12 @@ def pytest_xdist_make_scheduler(config, log):
         def _split_scope(self, nodeid: str) -> str:
             return _unit(nodeid)
 
-        def _state(self, scope: str) -> tuple[bool, bool]:
-            """(some test of scope done, every test of it done); a scope still queued or
-            not collected has neither."""
+        def _done(self, scope: str) -> bool:
+            """Every test of scope has run (a scope not collected counts as done)."""
             if scope in self.workqueue:
-                return False, False
-            for work in self.assigned_work.values():
-                if scope in work:
-                    done = work[scope].values()
-                    return any(done), all(done)
-            return False, True
+                return False
+            return all(all(work[scope].values()) for work in self.assigned_work.values()
+                       if scope in work)
 
         def _next_scope(self) -> str | None:
             queued = list(self.workqueue)
@@ -138,14 +137,14 @@ def pytest_xdist_make_scheduler(config, log):
                 if scope.endswith(".ipynb"):
                     return scope
             chapters = [s for s in self.collection_scopes if s.endswith(".ipynb")]
-            if all(self._state(s)[1] for s in chapters):
+            if all(self._done(s) for s in chapters):
                 for scope in HELD:
-                    # the PDF prints the HTML build: not before that build has started
-                    if scope in self.workqueue and (
-                            scope != PRINTED or BUILT not in self.collection_scopes
-                            or self._state(BUILT)[0]):
+                    if scope in self.workqueue:
                         return scope
-            return next((s for s in queued if s not in HELD), None)
+            others = [s for s in queued if s not in HELD]
+            slow = sorted((s for s in others if s.rsplit("/", 1)[-1] in SLOWEST),
+                          key=lambda s: SLOWEST.index(s.rsplit("/", 1)[-1]))
+            return (slow + others or [None])[0]
 
         @property
         def collection_scopes(self) -> set[str]:
@@ -188,22 +187,14 @@ def notebooks() -> list[Path]:
     return chapter_notebooks()
 
 
-def _build_book(run: str | None = None) -> BuiltBook:
-    """The HTML build, once per run: ``run`` (the xdist run's id) lets a second worker take
-    the build another worker of the same run made, instead of building again over the pages
-    the first one's tests are reading."""
+def _build_book() -> BuiltBook:
+    """The HTML build, as `make book` runs it (the chapters' outputs from the execution
+    cache: in `make test`, every chapter is in it by now)."""
     env = dict(os.environ, PYTHONHASHSEED="0")
     HTML_DIR.parent.mkdir(parents=True, exist_ok=True)
-    result = HTML_DIR.parent / ".build-result.json"
     # One build at a time, even across pytest-xdist workers.
     with open(HTML_DIR.parent / ".build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        if run is not None and result.is_file():
-            done = json.loads(result.read_text())
-            if done["run"] == run:
-                return BuiltBook(BOOK_DIR, HTML_DIR, done["returncode"], done["log"],
-                                 done["seconds"])
-        result.unlink(missing_ok=True)
         start = time.monotonic()
         proc = subprocess.run(
             [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html",
@@ -216,16 +207,12 @@ def _build_book(run: str | None = None) -> BuiltBook:
             text=True,
         )
         seconds = time.monotonic() - start
-        if run is not None:
-            result.write_text(json.dumps(dict(run=run, returncode=proc.returncode,
-                                              log=proc.stdout, seconds=seconds)))
     return BuiltBook(BOOK_DIR, HTML_DIR, proc.returncode, proc.stdout, seconds)
 
 
 @pytest.fixture(scope="session")
-def built_book(request) -> BuiltBook:
-    workerinput = getattr(request.config, "workerinput", None)
-    return _build_book(workerinput["testrunuid"] if workerinput else None)
+def built_book() -> BuiltBook:
+    return _build_book()
 
 
 @pytest.fixture(scope="session")

@@ -3,6 +3,7 @@ output, every image is present, and nothing is loaded from outside."""
 
 from __future__ import annotations
 
+import os
 import re
 from html.parser import HTMLParser
 from pathlib import Path
@@ -181,7 +182,7 @@ def test_every_figure_has_a_caption(built_html):
     one (MyST-NB's `mystnb.figure` cell metadata), and a captioned cell shows one image."""
     import nbformat
 
-    executed = built_html.html.parent / "jupyter_execute"
+    executed = built_html.html.parent / "jupyter_execute" / built_html.html.name
     notebooks = sorted(executed.glob("*.ipynb"))
     assert notebooks, f"no executed notebooks in {executed}"
     missing, crowded = [], []
@@ -199,3 +200,68 @@ def test_every_figure_has_a_caption(built_html):
                 crowded.append(f"{path.stem} cell {i} ({n} images)")
     assert not missing, f"figures without a caption: {missing}"
     assert not crowded, f"captioned cells showing more than one image: {crowded}"
+
+
+def _expected_figures(nb) -> tuple[list[str], int]:
+    """What a chapter's source asks to be drawn: the labels of its figures (a code cell's
+    `mystnb.figure.name`, a `{glue:figure}`'s `:name:`), and how many figures in all (every
+    captioned code cell and every glue figure)."""
+    labels, count = [], 0
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            if set(cell.metadata.get("tags", [])) & {"remove-output", "remove-cell"}:
+                continue
+            figure = cell.metadata.get("mystnb", {}).get("figure", {})
+            if figure:
+                count += 1
+                labels += [figure["name"]] if figure.get("name") else []
+        elif cell.cell_type == "markdown":
+            for m in re.finditer(r"```\{glue:figure\}\s*(\S+)((?:\n:[^\n]*)*)", cell.source):
+                count += 1
+                labels += re.findall(r":name:\s*(\S+)", m.group(2))
+    return labels, count
+
+
+def test_every_figure_is_drawn_whatever_the_shell_asks(built_html):
+    """The run started every kernel and build with MPLBACKEND=Agg (tests/conftest.py), which
+    used to leave the chapters' figures undrawn: every figure a chapter asks for is an
+    image on its page, and no executed chapter shows a figure as text."""
+    import nbformat
+    from docutils.nodes import make_id
+
+    import execution  # tools/
+
+    assert os.environ.get("MPLBACKEND") == "Agg", "the hostile shell of this test is gone"
+    problems = []
+    for source in chapter_notebooks(built_html.source):
+        labels, count = _expected_figures(nbformat.read(source, as_version=4))
+        page = built_html.page(source.stem).read_text(encoding="utf-8")
+        figures = re.findall(r"<figure\b.*?</figure>", page, re.S)
+        drawn = [f for f in figures if re.search(r"<img\b|<svg\b", f)]
+        for label in labels:
+            anchor = make_id(label)     # as docutils writes it: lower case
+            match = [f for f in figures if re.search(rf'\bid="{re.escape(anchor)}"', f)]
+            if not match or not re.search(r"<img\b|<svg\b", match[0]):
+                problems.append(f"{source.name}: figure {label!r} not drawn")
+        if len(drawn) < count:
+            problems.append(f"{source.name}: {len(drawn)} figures drawn of {count}")
+        if "&lt;Figure size" in page:
+            problems.append(f"{source.name}: a figure shown as text")
+        executed = (built_html.html.parent / "jupyter_execute" / built_html.html.name
+                    / source.name)
+        problems += [f"{source.name}: {p}" for p in
+                     execution.undrawn_figures(nbformat.read(executed, as_version=4))]
+    assert not problems, "\n".join(problems)
+
+
+def test_the_build_ran_no_chapter_this_run_had_executed(built_book, request):
+    """`make test` executes each chapter once: nbval's run of it fills the execution cache
+    (tests/execution_cache.py), and the build, scheduled after every chapter, renders from
+    it.  A chapter the build executes again is one nbval's run did not cache."""
+    ran = {Path(str(item.fspath)).name for item in request.session.items
+           if str(item.fspath).endswith(".ipynb")}
+    if not ran:
+        pytest.skip("this run executed no chapter under nbval")
+    again = sorted(name for name in ran if re.search(
+        rf"{re.escape(name)}: Executing notebook", built_book.log))
+    assert not again, f"chapters executed twice (by nbval, then by the build): {again}"

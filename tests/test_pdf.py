@@ -12,16 +12,13 @@ import pytest
 from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks
 
 @pytest.fixture(scope="module")
-def pdf(built_html, chromium_path, tmp_path_factory):
-    """Exactly `make pdf`'s two steps (after the HTML build, whose environment it reuses):
-    sphinx -b singlehtml, then tools/print_pdf.py."""
+def pdf(chromium_path, tmp_path_factory):
+    """Exactly `make pdf`'s two steps: sphinx -b singlehtml (its own environment; the
+    chapters' outputs from the book's one execution cache), then tools/print_pdf.py."""
     single = BOOK_DIR / "_build" / "singlehtml"
     env = dict(os.environ, PYTHONHASHSEED="0")
-    # the HTML build's environment (-d): the pages are not read a second time
-    doctrees = built_html.html / ".doctrees"
     build = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b",
-                            "singlehtml", "-d", str(doctrees), str(BOOK_DIR), str(single)],
-                           cwd=REPO_ROOT,
+                            "singlehtml", str(BOOK_DIR), str(single)], cwd=REPO_ROOT,
                            env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL)
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     out = tmp_path_factory.mktemp("pdf") / "rocketbook.pdf"
