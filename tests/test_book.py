@@ -265,3 +265,11 @@ def test_the_build_ran_no_chapter_this_run_had_executed(built_book, request):
     again = sorted(name for name in ran if re.search(
         rf"{re.escape(name)}: Executing notebook", built_book.log))
     assert not again, f"chapters executed twice (by nbval, then by the build): {again}"
+
+
+def test_no_page_shows_where_the_book_was_built(built_html, repo_root):
+    """A cell's stray output (a returned path) would print the build machine's own paths
+    on the reader's page, and make the page differ from one checkout to the next."""
+    shown = [page.name for page in built_html.pages()
+             if str(repo_root) in page.read_text(encoding="utf-8")]
+    assert not shown, f"pages that print the checkout's path ({repo_root}): {shown}"
