@@ -78,15 +78,17 @@ def kernel_environment(caller: dict[str, str] | None = None,
 
 def fingerprint() -> str:
     """A short hash of what decides a chapter's outputs besides its own cells: this
-    launcher and the environment it sets, the pinned packages, the Python, and every file
-    of the package the chapters import (its code, generated code and measured data).  The
+    launcher and the environment it sets, the pinned packages, the Python, and the
+    package the chapters import (its code, generated code and measured data).  The
     book's execution cache is kept under it (book/conf.py), so outputs made by other code
     or in another environment are never served: a changed package re-executes the book."""
     here = Path(__file__).resolve()
     repo = here.parent.parent
     files = [here, repo / "environment.txt"]
-    files += sorted(p for p in (repo / "rocketbook").rglob("*")
-                    if p.is_file() and "__pycache__" not in p.parts)
+    package = repo / "rocketbook"
+    files += sorted(p for p in package.rglob("*") if p.is_file() and (
+        p.suffix == ".py" and "__pycache__" not in p.parts
+        or p.relative_to(package).parts[0] == "measured"))
     h = hashlib.sha256()
     h.update(json.dumps(fixed_environment("<venv>"), sort_keys=True).encode())
     h.update(sys.version.encode())
