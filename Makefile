@@ -93,5 +93,5 @@ bench: $(READY)
 	$(PY) -m rocketbook.bench
 
 clean:
-	rm -rf $(VENV) book/_build book/jupyter_execute jupyter_execute .jupyter_cache book/.jupyter_cache .pytest_cache .hypothesis
+	rm -rf $(VENV) book/_build book/jupyter_execute jupyter_execute .jupyter_cache book/.jupyter_cache .pytest_cache .hypothesis build *.egg-info
 	find . -path ./.git -prune -o \( -name __pycache__ -o -name .ipynb_checkpoints \) -type d -prune -exec rm -rf {} +
