@@ -187,25 +187,24 @@ def notebooks() -> list[Path]:
     return chapter_notebooks()
 
 
+def sphinx(*args) -> subprocess.CompletedProcess:
+    """`sphinx -W --keep-going ARGS`, as the Makefile runs it, from the repository; the
+    log (stdout and stderr together) in `.stdout`."""
+    env = dict(os.environ, PYTHONHASHSEED="0")
+    return subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", *args],
+                          cwd=REPO_ROOT, env=env, stdin=subprocess.DEVNULL, text=True,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+
+
 def _build_book() -> BuiltBook:
     """The HTML build, as `make book` runs it (the chapters' outputs from the execution
     cache: in `make test`, every chapter is in it by now)."""
-    env = dict(os.environ, PYTHONHASHSEED="0")
     HTML_DIR.parent.mkdir(parents=True, exist_ok=True)
     # One build at a time, even across pytest-xdist workers.
     with open(HTML_DIR.parent / ".build.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         start = time.monotonic()
-        proc = subprocess.run(
-            [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html",
-             str(BOOK_DIR), str(HTML_DIR)],
-            cwd=REPO_ROOT,
-            env=env,
-            stdin=subprocess.DEVNULL,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-            text=True,
-        )
+        proc = sphinx("-b", "html", str(BOOK_DIR), str(HTML_DIR))
         seconds = time.monotonic() - start
     return BuiltBook(BOOK_DIR, HTML_DIR, proc.returncode, proc.stdout, seconds)
 

@@ -5,27 +5,17 @@ headless Chromium."""
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 import check_catalogues  # tools/check_catalogues.py (conftest puts tools/ on the path)
-from conftest import BOOK_DIR, REPO_ROOT
+from conftest import BOOK_DIR, sphinx
 from test_browser import _math_problems, _outside, _visit
 
 LOCALE_DIR = BOOK_DIR / "locales" / "ja" / "LC_MESSAGES"
 BUILD = BOOK_DIR / "_build"
 CATALOGUES = sorted(LOCALE_DIR.glob("*.po"))
-
-
-def _sphinx(*args) -> subprocess.CompletedProcess:
-    env = dict(os.environ, PYTHONHASHSEED="0")
-    return subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", *args],
-                          cwd=REPO_ROOT, env=env, stdin=subprocess.DEVNULL, text=True,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
 
 
 def test_every_page_has_a_catalogue():
@@ -59,7 +49,7 @@ def gettext_build():
     book's one execution cache (tools/execution.py; in `make test`, filled by nbval). The
     gettext builder cannot share the HTML build's environment (Sphinx refuses: another
     versioning method)."""
-    proc = _sphinx("-E", "-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
+    proc = sphinx("-E", "-b", "gettext", str(BOOK_DIR), str(BUILD / "gettext"))
     assert proc.returncode == 0, proc.stdout[-3000:]
     return BUILD / "gettext"
 
@@ -89,7 +79,7 @@ def test_catalogues_are_in_step_with_the_english_text(gettext_build):
 
 @pytest.fixture(scope="module")
 def built_ja():
-    proc = _sphinx("-b", "html", "-D", "language=ja", str(BOOK_DIR), str(BUILD / "html-ja"))
+    proc = sphinx("-b", "html", "-D", "language=ja", str(BOOK_DIR), str(BUILD / "html-ja"))
     return proc, BUILD / "html-ja"
 
 

@@ -12,11 +12,10 @@ import textwrap
 from pathlib import Path
 
 import nbformat
-import pytest
 
 import execution  # tools/
 import kernel     # tools/
-from conftest import BOOK_DIR, REPO_ROOT
+from conftest import BOOK_DIR, REPO_ROOT, sphinx
 
 HOSTILE = {
     "MPLBACKEND": "Agg",                 # no figure would be displayed
@@ -162,9 +161,7 @@ def _throwaway_book(tmp_path: Path, backend_line: str) -> Path:
 
 
 def _build(src: Path, out: Path) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b",
-                           "html", str(src), str(out)], cwd=REPO_ROOT, text=True,
-                          stdin=subprocess.DEVNULL, capture_output=True)
+    return sphinx("-q", "-b", "html", str(src), str(out))
 
 
 def _cached(cache: Path) -> int:
@@ -176,7 +173,7 @@ def _cached(cache: Path) -> int:
 def test_a_chapter_whose_figure_is_text_is_refused_and_not_cached(tmp_path):
     src = _throwaway_book(tmp_path, "import matplotlib\nmatplotlib.use('agg')\n")
     bad = _build(src, tmp_path / "html")
-    report = bad.stdout + bad.stderr
+    report = bad.stdout
     assert bad.returncode != 0
     assert "Figure not drawn" in report and "chapter.ipynb" in report, report[-2000:]
     assert "code cell 2" in report and "<Figure size" in report, report[-2000:]
@@ -184,7 +181,7 @@ def test_a_chapter_whose_figure_is_text_is_refused_and_not_cached(tmp_path):
     # the same chapter drawn (the kernel's own backend): built, and cached
     _throwaway_book(tmp_path, "")
     good = _build(src, tmp_path / "html")
-    assert good.returncode == 0, (good.stdout + good.stderr)[-2000:]
+    assert good.returncode == 0, good.stdout[-2000:]
     assert _cached(tmp_path / "cache") == 1
     page = (tmp_path / "html" / "chapter.html").read_text(encoding="utf-8")
     assert "<img" in page and "&lt;Figure size" not in page

@@ -9,18 +9,16 @@ import sys
 
 import pytest
 
-from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks
+from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks, sphinx
 
 @pytest.fixture(scope="module")
 def pdf(chromium_path, tmp_path_factory):
     """Exactly `make pdf`'s two steps: sphinx -b singlehtml (its own environment; the
     chapters' outputs from the book's one execution cache), then tools/print_pdf.py."""
     single = BOOK_DIR / "_build" / "singlehtml"
+    build = sphinx("-b", "singlehtml", str(BOOK_DIR), str(single))
+    assert build.returncode == 0, build.stdout[-3000:]
     env = dict(os.environ, PYTHONHASHSEED="0")
-    build = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b",
-                            "singlehtml", str(BOOK_DIR), str(single)], cwd=REPO_ROOT,
-                           env=env, capture_output=True, text=True, stdin=subprocess.DEVNULL)
-    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     out = tmp_path_factory.mktemp("pdf") / "rocketbook.pdf"
     run = subprocess.run([sys.executable, str(REPO_ROOT / "tools" / "print_pdf.py"),
                           str(single), str(out)], cwd=REPO_ROOT, env=env,

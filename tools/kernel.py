@@ -14,8 +14,6 @@ variables of `PASSED` taken from the caller and those of `fixed_environment` set
 
     python tools/kernel.py -f CONNECTION_FILE     what kernel.json runs
     python tools/kernel.py --install              register the kernel in this venv
-    python tools/kernel.py --run CMD [ARG...]     run a command in the kernel's environment
-    python tools/kernel.py --fingerprint          what the execution cache is keyed on
 """
 
 from __future__ import annotations
@@ -133,11 +131,6 @@ def main(argv: list[str]) -> int:
     if argv[:1] == ["--install"]:
         print(f"installed kernel {KERNEL_NAME!r}: {install()}")
         return 0
-    if argv[:1] == ["--fingerprint"]:
-        print(fingerprint())
-        return 0
-    if argv[:1] == ["--run"]:
-        return run(argv[1:])
     return run([*_python_argv(), "-m", "ipykernel_launcher", *argv])
 
 
