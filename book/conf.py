@@ -222,6 +222,9 @@ gettext_compact = False
 gettext_uuid = False
 gettext_location = False       # no line numbers in the catalogues: clean diffs
 gettext_last_translator = "rocketbook authors"
+# the search index's words: English ones as the English edition finds them, Japanese ones
+# by Sphinx's TinySegmenter (tools/japanese_search.py)
+html_search_options = {"type": "japanese_search.Splitter"}
 
 
 def _heading_slugs_transforms():
@@ -429,6 +432,18 @@ def _refuse_undrawn_figures() -> None:
         NotebookClientCache.start_client = start_checked
 
 
+def _translated_nodes_in_their_own_document(app, doctree) -> None:
+    """Sphinx's i18n parses each translated message as a small document of its own, and
+    the nodes it puts into the page keep a reference to that document, whose settings
+    hold the whole build environment.  Pickled with the page, every Japanese doctree
+    carried a copy of the environment (about 4.5 MB each, 61 MB in all, against 7.5 MB
+    for the English book), and reading them back was a fifth of the Japanese build.  A
+    node without its own reference finds the page's document through its parent."""
+    for node in doctree.findall(include_self=False):
+        if getattr(node, "_document", None) not in (None, doctree):
+            node._document = None
+
+
 def _output_folder_per_builder(app) -> None:
     """MyST-NB writes a build's executed notebooks, glue data and images to one folder beside
     the output directory (_build/jupyter_execute), which every builder would share: two
@@ -449,6 +464,7 @@ def setup(app):
     app.connect("build-finished", _copy_packaged_static)
     app.connect("doctree-read", _paper_equation_numbers)
     app.connect("doctree-read", _untranslatable)
+    app.connect("doctree-read", _translated_nodes_in_their_own_document, priority=900)
     _glue_in_translations()
     title_source, title_in_registry, titles_to_catalogue = _exercise_title_transforms()
     for transform in (title_source, title_in_registry, *_heading_slugs_transforms()):

@@ -59,7 +59,8 @@ def server(built_html):
         yield url
 
 
-SETTLE_S = 0.5      # no request in flight for this long: the page is done loading
+VIEWPORT = {"width": 1280, "height": 900}
+SETTLE_S = 0.3      # no request in flight for this long: the page is done loading
 SETTLE_TIMEOUT_S = 30.0
 
 
@@ -81,12 +82,18 @@ def _settle(page, pending) -> list[str]:
     return sorted(r.url for r in pending)
 
 
-def _visit(browser, url):
-    """Open url in a fresh context; return (requests, failed, math state, images, console).
+def _visit(browser, url, context=None):
+    """Open url in a fresh context, or a new page of `context`; return (requests, failed,
+    math state, images, console).
 
     `failed` also lists requests still in flight SETTLE_TIMEOUT_S after the page loaded.
+    A shared context serves what an earlier page loaded from its cache, as a reader's
+    browser does; nothing a check looks for is cached: a request that failed, or one
+    outside the server, is never stored.
     """
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
+    own = context is None
+    if own:
+        context = browser.new_context(viewport=VIEWPORT)
     page = context.new_page()
     requests, failed, console = [], [], []
     pending = set()
@@ -115,7 +122,7 @@ def _visit(browser, url):
             name = Path(urlsplit(url).path).stem or "index"
             page.screenshot(path=str(Path(SCREENSHOT_DIR) / f"{name}.png"), full_page=True)
     finally:
-        context.close()
+        (context if own else page).close()
     return requests, failed, math, images, console
 
 
@@ -154,9 +161,11 @@ def test_pages_in_chromium(built_html, server, browser):
     assert pages, "the build has no pages"
     from playwright.sync_api import Error as PlaywrightError
 
+    context = browser.new_context(viewport=VIEWPORT)
     for name in pages:
         try:
-            requests, failed, math, images, console = _visit(browser, f"{server}/{name}")
+            requests, failed, math, images, console = _visit(browser, f"{server}/{name}",
+                                                             context)
         except PlaywrightError as e:  # name the page, and go on to check the others
             problems.append(f"{name}: {type(e).__name__}: {str(e).splitlines()[0]}")
             continue
@@ -170,6 +179,7 @@ def test_pages_in_chromium(built_html, server, browser):
         broken = [i["src"] for i in images if not i["w"]]
         if broken:
             problems.append(f"{name}: images that did not load (naturalWidth 0): {broken}")
+    context.close()
     assert not problems, "\n".join(problems)
 
 

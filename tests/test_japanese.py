@@ -5,13 +5,14 @@ headless Chromium."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 
 import check_catalogues  # tools/check_catalogues.py (conftest puts tools/ on the path)
 from conftest import BOOK_DIR, sphinx
-from test_browser import _math_problems, _outside, _visit
+from test_browser import VIEWPORT, _math_problems, _outside, _visit
 
 LOCALE_DIR = BOOK_DIR / "locales" / "ja" / "LC_MESSAGES"
 BUILD = BOOK_DIR / "_build"
@@ -110,12 +111,29 @@ def test_japanese_math_typesets_offline(built_ja, browser):
     proc, html = built_ja
     assert proc.returncode == 0, proc.stdout[-2000:]
     problems = []
+    context = browser.new_context(viewport=VIEWPORT)
     for name in ("index.html", "01-water-jet.html", "04-gas-jet.html", "16-launch-day.html"):
-        requests, failed, math, images, console = _visit(browser, (html / name).as_uri())
+        requests, failed, math, images, console = _visit(browser, (html / name).as_uri(),
+                                                         context)
         outside = _outside(requests, "file://")
         if outside:
             problems.append(f"{name}: requests outside the build: {outside}")
         problems += _math_problems(name, math)
         if name != "index.html" and not math["containers"]:
             problems.append(f"{name}: no typeset formula")
+    context.close()
     assert not problems, "\n".join(problems)
+
+
+def test_search_finds_japanese_and_english_words(built_ja):
+    """The edition's search index (tools/japanese_search.py): Japanese words as
+    TinySegmenter cuts them, the names in the code whole, and no run of text glued into
+    one term."""
+    proc, html = built_ja
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    text = (html / "searchindex.js").read_text(encoding="utf-8")
+    terms = json.loads(text[text.index("(") + 1:text.rindex(")")])["terms"]
+    for word in ("断熱", "膨張", "ロケット", "ペットボトル", "exhaust_velocity", "pressure"):
+        assert word in terms, f"{word!r} not in the Japanese edition's search index"
+    glued = [t for t in terms if len(t) > 40]
+    assert not glued, f"index terms that are not words: {glued[:5]}"
