@@ -18,7 +18,7 @@ export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
 # What the chapters' kernel sees is decided by tools/kernel.py, not by the caller's shell.
 
-.PHONY: all venv book book-ja pdf test fuzz lab codegen bench clean help
+.PHONY: all venv book book-ja pdf test test-fast fuzz lab codegen bench clean help
 
 all: book
 
@@ -27,6 +27,7 @@ help:
 	@echo "make book-ja  the Japanese edition (book/_build/html-ja/index.html)"
 	@echo "make pdf      the whole book as one PDF (book/_build/rocketbook.pdf)"
 	@echo "make test     run tests/ and every book/*.ipynb under nbval"
+	@echo "make test-fast  the unit and derivation tests only (no chapter, build or browser)"
 	@echo "make lab      JupyterLab on book/ (edit a chapter's parameters cell, rerun)"
 	@echo "make codegen  re-execute deriving chapters, writing rocketbook/generated/"
 	@echo "make fuzz     long property-based run of the accuracy contract (hypothesis)"
@@ -77,6 +78,10 @@ pdf: $(READY)
 
 test: $(READY)
 	$(PY) -m pytest -n 2 --dist loadfile
+
+# The unit and derivation tests only (no chapter, no build, no browser): under a minute.
+test-fast: $(READY)
+	$(PY) -m pytest -n 2 --dist loadfile -m "not slow and not build and not browser" tests
 
 # The property tests of the accuracy contract, many random examples instead of the fixed set
 # `make test` runs; hypothesis keeps what it finds in .hypothesis/ and replays it next time.

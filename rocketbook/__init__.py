@@ -3,9 +3,12 @@
 The chapters in ``book/`` derive every equation in SymPy and generate the numerical code in
 ``rocketbook/generated/``; the models here run it.  Nothing heavy is imported at import time:
 the models (and with them the generated modules) load on first use, so a stale or broken
-generated module can never block the chapter that regenerates it.
+generated module can never block the chapter that regenerates it.  Every submodule is
+reachable as an attribute (``rb.whole``, ``rb.reference``, ``rb.safety``); ARCHITECTURE.md
+says which layer each belongs to.
 """
-from importlib import import_module
+from importlib import import_module as _import_module
+from pkgutil import iter_modules as _iter_modules
 
 # Eager, not lazy: the function shares its name with its module, and the first import of
 # the submodule `rocketbook.sweep` (e.g. by rocketbook.bands) would set the package's
@@ -13,25 +16,25 @@ from importlib import import_module
 # imports only NumPy at its top.
 from .sweep import sweep
 
-__all__ = ["WaterRocket", "GasRocket", "Flight", "Event", "sweep", "basic", "paper",
-           "codegen", "symbols", "plots"]
-
 _LAZY = {
-    "WaterRocket": ("rocketbook.water", "WaterRocket"),
+    "WaterRocket": ("rocketbook.water_rocket", "WaterRocket"),
     "GasRocket": ("rocketbook.gas", "GasRocket"),
     "Flight": ("rocketbook.flight", "Flight"),
     "Event": ("rocketbook.flight", "Event"),
+    "ConvergenceError": ("rocketbook.integrate", "ConvergenceError"),
+    "bottle_geometry": ("rocketbook.water", "bottle_geometry"),
 }
-_SUBMODULES = {"basic", "paper", "codegen", "symbols", "plots", "integrate", "water", "gas",
-               "flight", "generated"}
+_SUBMODULES = frozenset(m.name for m in _iter_modules(__path__)) - {"sweep"}
+
+__all__ = sorted(_LAZY) + ["sweep"]
 
 
 def __getattr__(name):
     if name in _LAZY:
         module, attr = _LAZY[name]
-        value = getattr(import_module(module), attr)
+        value = getattr(_import_module(module), attr)
     elif name in _SUBMODULES:
-        value = import_module(f"rocketbook.{name}")
+        value = _import_module(f"rocketbook.{name}")
     else:
         raise AttributeError(f"module 'rocketbook' has no attribute {name!r}")
     globals()[name] = value
@@ -39,4 +42,4 @@ def __getattr__(name):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__))
+    return sorted(set(globals()) | set(__all__) | _SUBMODULES)

@@ -144,7 +144,7 @@ def course_rocket(**case_overrides):
     11's mapping (their discharge coefficient on the area, their R/M, fixed air density,
     their stand as our rail, air pulse and air mass on)."""
     from . import asen2012
-    from .water import WaterRocket
+    from .water_rocket import WaterRocket
 
     case = asen2012.verification_case(**case_overrides)
     return WaterRocket(**asen2012.water_rocket_options(case))

@@ -10,31 +10,10 @@ from __future__ import annotations
 
 import importlib.util
 import sys
-import time
 
 import numpy as np
 
-ACCURACY = 1e-6
-
-
-def best_time(fn, repeat=7, number=1):
-    """Best wall-clock time of ``fn()`` over ``repeat`` rounds of ``number`` calls [s]."""
-    best = np.inf
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for _ in range(number):
-            fn()
-        best = min(best, (time.perf_counter() - t) / number)
-    return best
-
-
-def calibrate_rtol(solve, rockets, exact, rtols=(1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11)):
-    """Loosest rtol whose apex heights are within ACCURACY (relative) of ``exact``."""
-    for rtol in rtols:
-        got = np.array([solve(r, rtol=rtol, atol=rtol * 1e-3)["apex_height"] for r in rockets])
-        if np.all(np.abs(got - exact) <= ACCURACY * np.abs(exact)):
-            return rtol, float(np.max(np.abs(got - exact) / np.abs(exact)))
-    raise RuntimeError("no tolerance reached the target accuracy")
+from .bench_timing import best_time, calibrate_rtol
 
 
 def water_cases(report):
@@ -65,7 +44,7 @@ def water_cases(report):
     params = {**rocket.params(), "fill": fills, "p0": pressures}
     flat = dict(zip(params, (np.ravel(a) for a in np.broadcast_arrays(
         *(np.asarray(v, dtype=float) for v in params.values())))))
-    fixed = best_time(lambda: water._solve(dict(flat), nodes=water.NODES), number=3)
+    fixed = best_time(lambda: water.solve_batch(dict(flat), nodes=water.NODES), number=3)
     report("water: same sweep, one fixed rule (no error estimate)", fixed,
            f"the estimate costs {sweep / fixed:.1f}x")
     light = rocket.replace(dry_mass=1e-4)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .bench import ACCURACY, best_time, calibrate_rtol
+from .bench_timing import ACCURACY, best_time, calibrate_rtol
 
 
 def gas_cases(report):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .bench import best_time
+from .bench_timing import best_time
 
 ACCURACY = 1e-6
 OPTIONS = dict(drag_coefficient=0.5, air_pulse=True, air_mass=True)

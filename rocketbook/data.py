@@ -27,8 +27,7 @@ from pathlib import Path
 import numpy as np
 
 DATA_DIR = Path(__file__).resolve().parent / "measured"
-LBF = 4.448222          # N per pound-force
-PSI = 6894.757          # Pa per psi
+from .units import LBF, PSI  # noqa: E402  (re-exported: chapter 7 reads data.PSI)
 SAMPLE_RATE = 1652.0    # Hz
 
 

@@ -34,7 +34,7 @@ _OPTIONAL = ("water_position", "density", "exit_density", "exit_temperature", "e
              "speed", "heading", "drag", "phase")
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class Flight:
     """One flight: powered phase sampled at ``t`` (from 0 to burnout), then a ballistic coast.
 
@@ -123,6 +123,30 @@ class Flight:
             if np.isfinite(dt):
                 object.__setattr__(self, "landing", Event(
                     b.t + float(dt), 0.0, float(b.velocity - self.g * dt)))
+
+    def __repr__(self) -> str:
+        """A short summary, as a notebook cell shows it: the key events, how the flight was
+        integrated and its error estimate (the series are attributes: ``flight.height``)."""
+        rocket = (type(self.rocket).__name__ if hasattr(self.rocket, "params")
+                  else "a rocket")
+        lines = [f"Flight of {rocket}: {len(self.t)} samples of the powered phase"]
+        events = [(name, getattr(self, name)) for name in (
+            "liftoff", "tube_exit", "water_out", "rail_exit", "burnout", "apex", "landing")]
+        events = [(n, e) for n, e in events
+                  if e is not None and not (n == "water_out" and e is self.burnout)]
+        for name, e in sorted(events, key=lambda ne: ne[1].t):
+            lines.append(f"  {name:9s} t = {e.t:.4g} s, height {e.height:.4g} m, "
+                         f"velocity {e.velocity:.4g} m/s"
+                         + (f", downrange {e.downrange:.4g} m" if e.downrange else ""))
+        if self.method:
+            lines.append(f"  method: {self.method}")
+        if self.error_estimate is None:
+            lines.append("  error estimate: none (a fixed rule, or a port of the paper's "
+                         "program)")
+        elif "estimated relative error" not in self.method:
+            lines.append(f"  error estimate: {self.error_estimate:.1e}")
+        lines += [f"  note: {n}" for n in self.notes]
+        return "\n".join(lines)
 
     def coast(self, t) -> tuple[np.ndarray, np.ndarray]:
         """Height and (vertical) velocity at times ``t`` >= burnout: the paper's free flight

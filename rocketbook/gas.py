@@ -54,34 +54,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import paper
 from .flight import Event, Flight
 from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
                         levels, method_text, solve)
-from .parameters import Model, check, check_less
+from .parameters import (Model, check, check_flag, check_less, check_single_flag,
+                         check_tolerance)
 
 MAX_LOG_SPAN = 3.0
 """Largest range of ln ρ per choked panel; longer phases (very low p_atm, vacuum) are cut."""
 
 _FLAGS = ("consistent_energy", "pressure_thrust")
+_G = paper.GAS
 
 
 def _generated():
     from .generated import compressible_bernoulli, gas_flight, gas_jet
     return compressible_bernoulli, gas_jet, gas_flight
-
-
-def _flag(name, value):
-    arr = np.asarray(value)
-    if arr.dtype == bool:
-        return arr
-    try:
-        num = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be True or False, got {value!r}") from None
-    if not np.all((num == 0) | (num == 1)):
-        bad = num[(num != 0) & (num != 1)].flat[0]
-        raise ValueError(f"{name} must be True or False (0 or 1 in a sweep), got {float(bad)!r}")
-    return num == 1
 
 
 def validate(p: dict) -> dict:
@@ -99,40 +88,45 @@ def validate(p: dict) -> dict:
         "g": check("g", p["g"], 0, None, unit="m/s^2"),
     }
     for name in _FLAGS:
-        q[name] = _flag(name, p[name])
+        q[name] = check_flag(name, p[name])
     check_less("p_atm", q["p_atm"], "p0", q["p0"])
     return q
 
 
 @dataclass(frozen=True)
 class GasRocket(Model):
-    """A vessel of gas only; defaults are the paper's (資料2), SI units, 1 atm = 1e5 Pa.
+    """A vessel of gas only; defaults are the paper's case (資料2), SI units, 1 atm = 1e5 Pa
+    as in the paper.
 
-    ``volume`` V0 = 0.0064 m² x 0.25 m (the water rocket's bottle); ``nozzle_area`` is the
-    effective area, half the real one; ``molar_mass`` and ``R`` give the ideal-gas state
-    m0 P = ρ R T, and C_V = R/(γ-1) (= 5R/2 for γ = 1.4, as the paper's program).
-    ``consistent_energy`` and ``pressure_thrust`` are the two departures from the paper's
-    model (see the module docstring).  ``p_atm = 0`` (vacuum) is allowed.
+    - ``p0`` [Pa]: the gas's initial pressure, **absolute** (a gauge reads p0 - p_atm);
+    - ``p_atm`` [Pa]: the outside pressure (0, vacuum, is allowed);
+    - ``volume`` V₀ [m³]: the vessel's, 0.0064 m² x 0.25 m (the water rocket's bottle);
+    - ``nozzle_area`` S [m²]: the *effective* nozzle area, half the real one;
+    - ``dry_mass`` M₀ [kg]: the rocket without its gas;
+    - ``T0`` [K]: the gas's initial temperature; ``gamma`` [-]: its ratio of heats;
+    - ``molar_mass`` m₀ [kg/mol] and ``R`` [J/(mol K)]: the ideal-gas state m₀P = ρRT,
+      and C_V = R/(γ-1) (= 5R/2 for γ = 1.4, as in the paper's program);
+    - ``g`` [m/s²]: gravity;
+    - ``consistent_energy`` and ``pressure_thrust`` (True/False): the two departures from
+      the paper's model (see the module docstring).
     """
 
-    p0: float = 3.0e5
-    p_atm: float = 1.0e5
-    volume: float = 0.0016
-    nozzle_area: float = 0.000155
-    dry_mass: float = 0.06
-    T0: float = 300.0
-    gamma: float = 1.4
-    molar_mass: float = 0.029
-    R: float = 8.31
-    g: float = 9.8
+    p0: float = _G["p0"]
+    p_atm: float = _G["p_atm"]
+    volume: float = _G["volume"]
+    nozzle_area: float = _G["nozzle_area"]
+    dry_mass: float = _G["dry_mass"]
+    T0: float = _G["T0"]
+    gamma: float = _G["gamma"]
+    molar_mass: float = _G["molar_mass"]
+    R: float = _G["R"]
+    g: float = _G["g"]
     consistent_energy: bool = False
     pressure_thrust: bool = False
 
     def __post_init__(self):
         for name in _FLAGS:
-            value = getattr(self, name)
-            if not isinstance(value, (bool, np.bool_)):
-                raise ValueError(f"{name} must be True or False, got {value!r}")
+            check_single_flag(name, getattr(self, name))
         self._store(validate(self.params()), flags=_FLAGS)
 
     @property
@@ -141,26 +135,28 @@ class GasRocket(Model):
         _, _, gf = _generated()
         return float(gf.initial_density(self.p0, self.R, self.T0, self.molar_mass))
 
-    def fly(self, samples: int = 401, nodes: int | None = None) -> Flight:
+    def fly(self, samples: int = 401, nodes: int | None = None,
+            tolerance: float | None = None) -> Flight:
         """Solve the flight; the powered phase is sampled at ``samples`` points (the choke
         point, where the exit turns subsonic, is always one of them).
 
         The result carries an error estimate (``Flight.error_estimate``) that met the
         accuracy contract of the module docstring, or ``ConvergenceError`` is raised.
         ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
-        refinement, no estimate), for convergence studies.
+        refinement, no estimate), for convergence studies; ``tolerance`` asks for another
+        error target than ``integrate.TOLERANCE``.
         """
         if samples < 8:
             raise ValueError("samples must be at least 8")
         if nodes is not None and int(nodes) < 2:
             raise ValueError("nodes must be at least 2")
-        sol, q = _solve(validate(self.params()), nodes=nodes)
-        return _flight(self, sol, q, samples, nodes)
+        sol, q = solve_batch(validate(self.params()), nodes=nodes, tolerance=tolerance)
+        return sample_flight(self, sol, q, samples, nodes)
 
     @staticmethod
-    def _batch(params: dict) -> dict:
+    def _batch(params: dict, tolerance: float | None = None) -> dict:
         """Burnout, apex and choke end for a dict of broadcast parameter arrays (for sweep)."""
-        return _solve(validate(params))[0]
+        return solve_batch(validate(params), tolerance=tolerance)[0]
 
 
 # --- the physics at a vessel density, per regime (all from the generated modules) ----------
@@ -368,11 +364,14 @@ def _describe(p):
     return describe
 
 
-def _solve(p: dict, nodes: int | None = None):
+def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = None):
+    """Burnout, apex and choke end of a batch of gas rockets (a dict of validated,
+    broadcast parameter arrays), and the per-rocket quantities derived for it."""
+    tol = check_tolerance(tolerance, None)       # None: converge's own default
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     nrow = len(q["p0"])
-    out = solve(lambda n: _level(q, n), nrow, _describe(p), nodes)
+    out = solve(lambda n: _level(q, n), nrow, _describe(p), nodes, tol)
     vac = q["vacuum"]
     # in vacuum the jet never stops: the powered phase is cut at the apex when that comes
     # within it, else where what the jet has left to give is negligible (see _prepare)
@@ -390,7 +389,7 @@ def _solve(p: dict, nodes: int | None = None):
     return out, q
 
 
-def _flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
+def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     cb, gj, gf = _generated()
     r = rocket
     grid = gauss_grid(NODES if nodes is None else int(nodes))

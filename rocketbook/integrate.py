@@ -617,13 +617,16 @@ def levels(phases_for, g, lifts, nodes: int, extra=None):
     return at_level
 
 
-def solve(level_for, rows: int, describe=None, nodes: int | None = None) -> dict:
+def solve(level_for, rows: int, describe=None, nodes: int | None = None,
+          tol: float | None = None) -> dict:
     """The models' entry point: :func:`converge` on ``level_for(NODES)`` (a function
-    ``level_for(n)`` returning ``solve(level, idx)`` for n-node panels), or, with ``nodes``,
-    one fixed rule of that many nodes per panel at level 0, for convergence studies
-    (``error_estimate`` NaN, ``level`` 0)."""
+    ``level_for(n)`` returning ``solve(level, idx)`` for n-node panels) to the error target
+    ``tol`` (default :data:`TOLERANCE`), or, with ``nodes``, one fixed rule of that many
+    nodes per panel at level 0, for convergence studies (``error_estimate`` NaN, ``level``
+    0)."""
     if nodes is None:
-        return converge(level_for(NODES), rows, describe, coarse=level_for(COARSE_NODES))
+        return converge(level_for(NODES), rows, describe, tol=tol,
+                        coarse=level_for(COARSE_NODES))
     out = level_for(int(nodes))(0, np.arange(rows))
     out["error_estimate"] = np.full(rows, np.nan)
     out["level"] = np.zeros(rows, dtype=int)

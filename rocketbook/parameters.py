@@ -56,6 +56,49 @@ def check_less(name_low, low, name_high, high):
                          f"{name_low}={lo!r}")
 
 
+TOLERANCES = (1e-13, 1e-3)
+"""The error targets a solver accepts (``tolerance=`` of ``fly`` and ``sweep``)."""
+
+
+def check_tolerance(tolerance, default: float | None) -> float | None:
+    """``tolerance`` as a float in :data:`TOLERANCES` (``default`` for None), else
+    ValueError."""
+    if tolerance is None:
+        return default
+    lo, hi = TOLERANCES
+    try:
+        tol = float(tolerance)
+    except (TypeError, ValueError):
+        tol = float("nan")
+    if not lo <= tol <= hi:
+        raise ValueError(f"tolerance must be in [{lo:g}, {hi:g}], got {tolerance!r}")
+    return tol
+
+
+def check_flag(name, value):
+    """Return an on/off option as a boolean array: True/False for one rocket, and in a sweep
+    booleans or the numbers 0 and 1 (``rocketbook.sweep`` passes every array as floats).
+    Anything else (a string, None, 0.5) raises ``ValueError`` naming the option."""
+    arr = np.asarray(value)
+    if arr.dtype == bool:
+        return arr
+    if arr.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    num = arr.astype(float)
+    bad = (num != 0) & (num != 1)
+    if bad.any():
+        raise ValueError(f"{name} must be True or False (0 or 1 in a sweep), got "
+                         f"{float(num[bad].flat[0]) if num.ndim else float(num)!r}")
+    return num == 1
+
+
+def check_single_flag(name, value) -> bool:
+    """One rocket's on/off option: exactly True or False (NumPy's too), else ValueError."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
 class Model:
     """Mixin for the frozen parameter dataclasses of the models (WaterRocket, GasRocket).
 

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from . import paper
+
 
 def _last_stretch(V, X, push, g, dt):
     """V and X after the last stretch dt of a burn whose thrust per mass, ``push`` at its
@@ -414,7 +416,8 @@ def whole_flight_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14,
     CD = float(opt("drag_coefficient", 0.0))
     A = opt("frontal_area", None)
     A = S1 if A is None else float(A)
-    Mm, Rg = float(opt("molar_mass", 0.029)), float(opt("R", 8.31))
+    Mm = float(opt("molar_mass", paper.GAS["molar_mass"]))
+    Rg = float(opt("R", paper.GAS["R"]))
     rho_a = opt("air_density", None)
     rho_a = PA * Mm / (Rg * T0) if rho_a is None else float(rho_a)
     Cv = float(opt("velocity_coefficient", 1.0))

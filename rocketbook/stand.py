@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .data import SAMPLE_RATE, moving_average, run_around
+from .units import PSI
 from .generated.stand_response import high_pass_decay, high_pass_gain
 
 SMOOTHING = 0.010        # [s] moving average before finding the peak (the stand rings)
@@ -210,7 +211,7 @@ def static_firing(rocket, duration: float = 1.5, lead: float = 0.1,
     return StaticFiring(t=t, thrust=thrust, weight_change=weight, flight=f)
 
 
-STANDARD_TEST = dict(gauge_pressure=40 * 6894.757, water_mass=1.0, ambient_pressure=83.4e3,
+STANDARD_TEST = dict(gauge_pressure=40 * PSI, water_mass=1.0, ambient_pressure=83.4e3,
                      bottle_volume=0.002, bottle_diameter=0.105, throat_diameter=0.021,
                      T0=284.0)
 """The CU course's standard static test (measured/cu-static-thrust*/README.md), SI units: every
@@ -229,7 +230,8 @@ def standard_rocket(gauge_pressure=None, water_mass=None, ambient_pressure=None,
     throat as the nozzle), with ``STAND_PHYSICS`` on unless ``options`` say otherwise; any
     argument left None takes its ``STANDARD_TEST`` value.  The gauge reads the pressure
     above the ambient one: p0 = ambient + gauge."""
-    from .water import WaterRocket, bottle_geometry
+    from .water import bottle_geometry
+    from .water_rocket import WaterRocket
 
     given = dict(gauge_pressure=gauge_pressure, water_mass=water_mass,
                  ambient_pressure=ambient_pressure, bottle_volume=bottle_volume,

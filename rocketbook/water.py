@@ -48,14 +48,12 @@ Two situations the paper's case does not meet are handled:
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from .flight import Event, Flight
 from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
                         levels, method_text, solve)
-from .parameters import Model, check, check_less
+from .parameters import check, check_less, check_tolerance
 
 
 def _generated():
@@ -108,113 +106,6 @@ def bottle_geometry(volume: float, diameter: float, throat_diameter: float,
     area = np.pi * diameter**2 / 4
     return dict(bottle_area=area, length=volume / area,
                 nozzle_area=discharge_coefficient * np.pi * throat_diameter**2 / 4)
-
-
-@dataclass(frozen=True)
-class WaterRocket(Model):
-    """A bottle of air and water; defaults are the paper's (資料1), SI units, 1 atm = 1e5 Pa.
-
-    ``fill`` is the water volume over the bottle volume (the air column starts at
-    x0 = length·(1 - fill)); ``nozzle_area`` is the *effective* area, half the real one as in
-    the paper.  ``p_atm = 0`` (vacuum) is allowed.
-    """
-
-    p0: float = 2.0e5
-    fill: float = 0.2
-    p_atm: float = 1.0e5
-    bottle_area: float = 0.0064
-    length: float = 0.25
-    nozzle_area: float = 0.000155
-    dry_mass: float = 0.06
-    T0: float = 300.0
-    gamma: float = 1.4
-    rho: float = 1000.0
-    g: float = 9.8
-    # the whole flight (rocketbook.whole, chapters 8-12): every option off by default
-    air_pulse: bool = False
-    drag_coefficient: float = 0.0
-    frontal_area: float | None = None
-    air_density: float | None = None
-    velocity_coefficient: float = 1.0
-    inertial_head: bool = False
-    air_mass: bool = False
-    launch_angle: float = 90.0
-    rail_length: float = 0.0
-    launch_tube_length: float = 0.0
-    launch_tube_area: float | None = None
-    molar_mass: float = 0.029
-    R: float = 8.31
-
-    def __post_init__(self):
-        from . import whole
-        params = self.params()
-        paper = {k: params[k] for k in PAPER}
-        self._store(validate(paper))
-        options = {k: v for k, v in params.items() if k not in PAPER}
-        for name, value in options.items():
-            if np.ndim(value) != 0:
-                raise ValueError(f"{name} must be a scalar for a single rocket "
-                                 "(use rocketbook.sweep for arrays)")
-        whole.prepare(whole.validate(dict(validate(paper), **options)))   # raises if bad
-        for name, value in options.items():
-            if name in whole.FLAGS:
-                value = bool(whole._flag(name, value))
-            elif value is not None:
-                value = float(value)
-            object.__setattr__(self, name, value)
-
-    @property
-    def whole_flight(self) -> bool:
-        """True when any option of the whole flight is on (``fly`` then uses
-        ``rocketbook.whole``); False for the paper's model."""
-        from . import whole
-        return not whole.is_paper(self.params())
-
-    @property
-    def x0(self) -> float:
-        """Initial air-column length [m]."""
-        return self.length * (1 - self.fill)
-
-    def fly(self, samples: int = 401, nodes: int | None = None,
-            tolerance: float | None = None) -> Flight:
-        """Solve the flight; the powered phase is sampled at ``samples`` points.
-
-        The result carries an error estimate (``Flight.error_estimate``) that met the
-        accuracy contract of the module docstring, or ``ConvergenceError`` is raised.
-        ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
-        refinement, no estimate), for convergence studies.  With any option of the whole
-        flight on, ``rocketbook.whole`` flies the rocket (``tolerance``: its error target,
-        default ``whole.TOLERANCE``).
-        """
-        if samples < 2:
-            raise ValueError("samples must be at least 2")
-        if nodes is not None and int(nodes) < 2:
-            raise ValueError("nodes must be at least 2")
-        if self.whole_flight:
-            from . import whole
-            return whole.flight(self, samples, nodes, tolerance)
-        if tolerance is not None:
-            raise ValueError("tolerance applies to the whole flight's options only; the "
-                             "paper's model meets rocketbook.integrate.TOLERANCE")
-        p = {k: np.atleast_1d(np.asarray(getattr(self, k), dtype=float)) for k in PAPER}
-        sol, q = _solve(p, nodes=nodes)
-        return _flight(self, sol, q, samples, nodes)
-
-    @staticmethod
-    def _batch(params: dict, tolerance: float | None = None) -> dict:
-        """Burnout and apex (and, with the whole flight's options, every event) for a dict
-        of broadcast parameter arrays (used by sweep)."""
-        from . import whole
-        paper = validate({k: params[k] for k in PAPER})
-        if whole.is_paper(params):
-            if tolerance is not None:
-                raise ValueError("tolerance applies to the whole flight's options only")
-            return _solve(paper)[0]
-        options = {k: v for k, v in params.items() if k not in PAPER}
-        q = whole.validate(dict(paper, **options))
-        q = {k: np.ravel(v) for k, v in q.items()}
-        return whole.solve(q, _describe({k: q[k] for k in params if q.get(k) is not None}),
-                           tolerance=tolerance)
 
 
 # --- the solver ---------------------------------------------------------------------------
@@ -352,23 +243,31 @@ def _level(q, nodes):
     return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes)
 
 
-def _describe(p):
+def describe_rows(p):
+    """``describe(i)``: row i of a batch ``p`` as the ``WaterRocket(...)`` that names it in a
+    :class:`~rocketbook.integrate.ConvergenceError`."""
     def describe(i):
         return "WaterRocket(" + ", ".join(f"{k}={float(v[i]):.6g}" for k, v in p.items()) + ")"
     return describe
 
 
-def _solve(p: dict, nodes: int | None = None) -> dict:
-    """Burnout, apex and lift-off of a batch of rockets (dict of broadcast arrays)."""
+def solve_batch(p: dict, nodes: int | None = None,
+                tolerance: float | None = None) -> tuple[dict, dict]:
+    """Burnout, apex and lift-off of a batch of rockets (a dict of validated, broadcast
+    arrays of the :data:`PAPER` parameters), and the per-rocket quantities derived for it.
+    ``nodes`` fixes the Gauss-Legendre rule (no estimate), as ``WaterRocket.fly`` says;
+    ``tolerance`` is the error target (default ``integrate.TOLERANCE``)."""
+    tol = check_tolerance(tolerance, None)       # None: converge's own default
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     rows = len(q["x0"])
-    out = solve(lambda n: _level(q, n), rows, _describe(p), nodes)
+    out = solve(lambda n: _level(q, n), rows, describe_rows(p), nodes, tol)
     out.update(lifts=q["lifts"], x_end=q["x_end"], x_e=q["x_e"])
     return out, q
 
 
-def _flight(rocket: WaterRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
+def sample_flight(rocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
+    """The :class:`Flight` of one rocket from :func:`solve_batch`'s results for it."""
     wj, wf = _generated()
     r = rocket
     grid = gauss_grid(NODES if nodes is None else int(nodes))

@@ -53,7 +53,10 @@ import numpy as np
 from .collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate, first_root,
                           first_rule, interpolate, nodes, picard, quadrature, subgrid)
 from .integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
-from .parameters import check
+from . import paper
+from .flight import Event, Flight
+from .parameters import check, check_flag, check_tolerance
+from .water import PAPER, describe_rows, singular_distances, validate as validate_paper
 
 OPTIONS = {
     "air_pulse": False,
@@ -112,21 +115,14 @@ def is_paper(p: dict) -> bool:
     return True
 
 
-def _flag(name, value):
-    arr = np.asarray(value, dtype=float)
-    if not np.all((arr == 0) | (arr == 1)):
-        raise ValueError(f"{name} must be True or False, got {value!r}")
-    return arr == 1
-
-
 def validate(p: dict) -> dict:
     """Check the options (arrays, the paper's parameters already validated): ValueError
     naming the option; resolves the None defaults.  Returns a new dict."""
     q = dict(p)
     for name in FLAGS:
-        q[name] = _flag(name, p.get(name, OPTIONS[name]))
-    q["molar_mass"] = check("molar_mass", p.get("molar_mass", 0.029), 0, None, unit="kg/mol")
-    q["R"] = check("R", p.get("R", 8.31), 0, None, unit="J/(mol K)")
+        q[name] = check_flag(name, p.get(name, OPTIONS[name]))
+    q["molar_mass"] = check("molar_mass", p.get("molar_mass", paper.GAS["molar_mass"]), 0, None, unit="kg/mol")
+    q["R"] = check("R", p.get("R", paper.GAS["R"]), 0, None, unit="J/(mol K)")
     q["drag_coefficient"] = check("drag_coefficient", p.get("drag_coefficient", 0.0), 0, None,
                                   low_open=False)
     fa = p.get("frontal_area")
@@ -280,7 +276,6 @@ class WaterPhase:
         """Panels graded towards x = 0 (left) and the pole of 1/M beyond the end of the
         water (right), measured in the phase's own variable (x, or w) as in
         ``rocketbook.water``."""
-        from .water import singular_distances
         xp = r["length"] + r["dry_total"] / (r["rho"] * r["bottle_area"])
         left, right = singular_distances(a, b, r["x_e"], xp, r["use_w"])
         return refine(graded_edges(left, right, pieces=2), level)
@@ -1249,9 +1244,7 @@ def solve(p: dict, describe=None, keep=False, nodes_fixed=None,
     """Every event of a batch of rockets (dict of broadcast parameter arrays, options
     included), with the error estimate; ``ConvergenceError`` if the panels cannot resolve a
     rocket within ``MAX_LEVEL`` halvings."""
-    tol = TOLERANCE if tolerance is None else float(tolerance)
-    if not 1e-13 <= tol <= 1e-3:
-        raise ValueError(f"tolerance must be in [1e-13, 1e-3], got {tolerance!r}")
+    tol = check_tolerance(tolerance, TOLERANCE)
     q = prepare(p)
     rows = len(q["p0"])
     _FIXED_POINT[0] = max(PICARD_TOL, tol * 1e-3)
@@ -1326,7 +1319,6 @@ def _estimate(fine, coarse, q):
 # --- one rocket, sampled: rocketbook.Flight -------------------------------------------------
 
 def _single(rocket) -> dict:
-    from .water import PAPER, validate as validate_paper
     params = rocket.params()
     paper = validate_paper({k: np.atleast_1d(float(params[k])) for k in PAPER})
     options = {k: (None if v is None else np.atleast_1d(np.asarray(v, dtype=float)))
@@ -1349,10 +1341,8 @@ def _segment_samples(seg, q, count):
 
 def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
     """``WaterRocket.fly()`` with the whole flight's options: a :class:`rocketbook.Flight`."""
-    from .flight import Event, Flight
-    from .water import _describe
     q0 = _single(rocket)
-    sol = solve(q0, _describe({k: q0[k] for k in rocket.params()}), keep=True,
+    sol = solve(q0, describe_rows({k: q0[k] for k in rocket.params()}), keep=True,
                 nodes_fixed=nodes, tolerance=tolerance)
     q = prepare(q0)
     segs = sol["segments"]

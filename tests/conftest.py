@@ -98,8 +98,26 @@ def _rank(nodeid: str) -> int:
     return 2 + HELD.index(unit) if unit in HELD else 1
 
 
+BUILDS = {"test_book.py", "test_browser.py", "test_japanese.py", "test_pdf.py",
+          "test_kernel.py"}
+"""Test files that run Sphinx (the book, its editions, a throwaway book): marker `build`."""
+SLOW = {"test_properties.py", "test_pcbasic.py", "test_validation.py", "test_vv.py"}
+"""With the chapters (nbval), the test files that take a worker more than about 10 s:
+marker `slow`.  `make test-fast` runs everything else (pytest.ini registers the markers)."""
+
+
 def pytest_collection_modifyitems(session, config, items):
-    """Without xdist too: the chapters first, then the other tests, then the builds."""
+    """Without xdist too: the chapters first, then the other tests, then the builds.  And
+    the markers: `slow` (the chapters and SLOW), `build` (BUILDS), `browser` (a test that
+    opens Chromium)."""
+    for item in items:
+        name = item.nodeid.split("::", 1)[0].rsplit("/", 1)[-1]
+        if name.endswith(".ipynb") or name in SLOW:
+            item.add_marker(pytest.mark.slow)
+        if name in BUILDS:
+            item.add_marker(pytest.mark.build)
+        if "browser" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.browser)
     items.sort(key=lambda item: _rank(item.nodeid))
 
 

@@ -59,8 +59,8 @@ def test_the_estimate_bounds_the_error(model, kw):
     f = r.fly()
     p = {k: np.atleast_1d(np.asarray(v, dtype=float) if not isinstance(v, bool) else v)
          for k, v in r.params().items()}
-    mod = __import__(f"rocketbook.{model}", fromlist=["_solve"])
-    sol, q = mod._solve(mod.validate(p) if model == "gas" else p)
+    mod = __import__(f"rocketbook.{model}", fromlist=["solve_batch"])
+    sol, q = mod.solve_batch(mod.validate(p) if model == "gas" else p)
     exact = mod._level(q, 64)(3, np.array([0]))
     actual = max(abs(float(sol[k][0]) - float(exact[k][0])) / integrate.scales(exact)[k][0]
                  for k in integrate.QUANTITIES)

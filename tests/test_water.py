@@ -246,7 +246,7 @@ def test_bad_input_raises_naming_the_parameter(name, value, named):
 @pytest.mark.parametrize("name,value,named", BAD)
 def test_bad_input_in_a_sweep_raises_before_integrating(name, value, named, monkeypatch):
     import rocketbook.water as water
-    monkeypatch.setattr(water, "_solve", lambda *a, **k: pytest.fail("integrated bad input"))
+    monkeypatch.setattr(water, "solve_batch", lambda *a, **k: pytest.fail("integrated bad input"))
     with pytest.raises(ValueError, match=rf"\b{named}\b"):
         rb.sweep(rb.WaterRocket(), **{name: [paper.WATER[name], value]})
 
