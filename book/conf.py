@@ -26,7 +26,7 @@ extensions = [
     "myst_nb",
     "sphinx.ext.mathjax",
     "sphinxcontrib.bibtex",
-    # the reader's edition (DESIGN.md): exercises with folded solutions, extension boxes
+    # the reader's edition (ARCHITECTURE.md): exercises with folded solutions, extension boxes
     "sphinx_exercise",
     "sphinx_togglebutton",
     "sphinx_design",
@@ -94,7 +94,7 @@ html_theme = "sphinx_book_theme"
 html_title = "rocketbook"
 html_static_path = ["_static"]
 # Extension boxes (university-level material a school reader may skip) and the instructors'
-# part are styled here; see "The reader's edition" in DESIGN.md.
+# part are styled here; see "The reader's edition" in ARCHITECTURE.md.
 html_css_files = ["rocketbook.css"]
 # Solutions start folded (`:class: dropdown`); the button says what it opens.
 togglebutton_hint = "Show"
@@ -213,7 +213,7 @@ def _exercise_numbers_per_chapter(app, env):
     return []
 
 
-# -- The Japanese edition (`make book-ja`; DESIGN.md, "The reader's edition") ------------
+# -- The Japanese edition (`make book-ja`; ARCHITECTURE.md, "The reader's edition") ------------
 # Sphinx's own i18n: `sphinx -b gettext`, sphinx-intl catalogues in locales/ja/LC_MESSAGES/
 # (one per page), then the HTML build with `-D language=ja`. Untranslated text falls back
 # to English, so the edition never breaks the book.

@@ -90,6 +90,36 @@ def test_no_import_cycle_lazy_imports_included():
     assert not _cycles(graph), _cycles(graph)
 
 
+def _layers() -> dict[str, int]:
+    """ARCHITECTURE.md's layer table: module -> layer number."""
+    text = (REPO_ROOT / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    out = {}
+    for number, modules in re.findall(r"^\| (\d+) [^|]+\| ([^|]+) \|", text, re.M):
+        for name in re.findall(r"`(\w+)`", modules):
+            out[f"rocketbook.{name}"] = int(number)
+    return out
+
+
+def test_every_import_goes_to_its_own_layer_or_an_earlier_one():
+    layers = _layers()
+    graph, _ = _graph()
+    assert len(set(layers.values())) >= 8, layers
+
+    def layer(module):
+        if module == "rocketbook":
+            return layers["rocketbook.sweep"]          # __init__ re-exports the models
+        if module.startswith("rocketbook.generated."):
+            return layers["rocketbook.generated"]
+        return layers.get(module)
+
+    unplaced = sorted(m for m in graph if layer(m) is None)
+    assert not unplaced, f"modules in no layer of ARCHITECTURE.md: {unplaced}"
+    upward = [f"{m} (layer {layer(m)}) imports {e} (layer {layer(e)})"
+              for m, edges in sorted(graph.items()) for e in sorted(edges)
+              if layer(e) > layer(m)]
+    assert not upward, upward
+
+
 def test_whole_builds_on_water_never_the_reverse():
     graph, _ = _graph()
     assert "rocketbook.water" in graph["rocketbook.whole"]

@@ -1,4 +1,4 @@
-"""The Japanese edition (issue 11; DESIGN.md, "The reader's edition"), built as `make book-ja`
+"""The Japanese edition (issue 11; ARCHITECTURE.md, "The reader's edition"), built as `make book-ja`
 builds it: the catalogues are complete and in step with the English text, the edition builds
 with warnings as errors, its pages declare lang="ja", and its mathematics typesets offline in
 headless Chromium."""

@@ -1,4 +1,4 @@
-"""The reader's edition (DESIGN.md; issue 10): what a class needs from every chapter page.
+"""The reader's edition (ARCHITECTURE.md; issue 10): what a class needs from every chapter page.
 
 - Every chapter outside the instructors' part (the lab included) has at least three exercises of
   at least three kinds, each with a folded solution, and closes with a summary.
