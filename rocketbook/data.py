@@ -26,8 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
+from .units import LBF, PSI  # noqa: F401  (PSI re-exported: chapter 7 reads data.PSI)
+
 DATA_DIR = Path(__file__).resolve().parent / "measured"
-from .units import LBF, PSI  # noqa: E402  (re-exported: chapter 7 reads data.PSI)
 SAMPLE_RATE = 1652.0    # Hz
 
 

@@ -14,7 +14,7 @@ import numpy as np
 
 from . import paper, water, whole
 from .flight import Flight
-from .parameters import Model, check_single_flag
+from .parameters import Model, check, check_less, check_single_flag
 
 _W = paper.WATER
 
@@ -106,13 +106,10 @@ class WaterRocket(Model):
         ``p_atm``), the water poured in and the bottle's volume [mL], the bottle's and the
         nozzle throat's diameters [m]; the bottle as the paper's cylinder
         (:func:`rocketbook.water.bottle_geometry`).  Other fields as keywords."""
-        for name, value in (("gauge_pressure", gauge_pressure), ("water_ml", water_ml),
-                            ("bottle_ml", bottle_ml)):
-            if not (np.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be a positive number, got {value!r}")
-        if water_ml >= bottle_ml:
-            raise ValueError(f"water_ml must be below bottle_ml ({bottle_ml!r} mL), got "
-                             f"{water_ml!r}")
+        check("gauge_pressure", gauge_pressure, 0, None, unit="Pa")
+        check("water_ml", water_ml, 0, None, unit="mL")
+        check("bottle_ml", bottle_ml, 0, None, unit="mL")
+        check_less("water_ml", water_ml, "bottle_ml", bottle_ml)
         geometry = water.bottle_geometry(bottle_ml * 1e-6, bottle_diameter, throat_diameter,
                                          discharge_coefficient)
         return cls(p0=p_atm + gauge_pressure, p_atm=p_atm, fill=water_ml / bottle_ml,

@@ -98,8 +98,7 @@ def _rank(nodeid: str) -> int:
     return 2 + HELD.index(unit) if unit in HELD else 1
 
 
-BUILDS = {"test_book.py", "test_browser.py", "test_japanese.py", "test_pdf.py",
-          "test_kernel.py"}
+BUILDS = set(UNITS) | {"test_kernel.py"}
 """Test files that run Sphinx (the book, its editions, a throwaway book): marker `build`."""
 SLOW = {"test_properties.py", "test_pcbasic.py", "test_validation.py", "test_vv.py"}
 """With the chapters (nbval), the test files that take a worker more than about 10 s:
