@@ -276,7 +276,7 @@ def _untranslatable(app, doctree) -> None:
         node["translatable"] = False
 
     def in_safety_warning(node) -> bool:
-        # rocketbook.safety's box: its numbers are rounded to 0.1 atm, stable, and a
+        # rocketbook.teaching.safety's box: its numbers are rounded to 0.1 atm, stable, and a
         # Japanese teacher must be able to read it
         while node is not None:
             if isinstance(node, nodes.admonition) and "warning" in node.get("classes", []):

@@ -4,42 +4,37 @@ The chapters in ``book/`` derive every equation in SymPy and generate the numeri
 ``rocketbook/generated/``; the models here run it.  Nothing heavy is imported at import time:
 the models (and with them the generated modules) load on first use, so a stale or broken
 generated module can never block the chapter that regenerates it.  Every submodule is
-reachable as an attribute (``rb.whole``, ``rb.reference``, ``rb.safety``); ARCHITECTURE.md
-says which layer each belongs to.
+reachable as an attribute (``rb.models.whole``, ``rb.reference.ivp``,
+``rb.teaching.safety``): the folders are the layers, and ARCHITECTURE.md says what each may
+import.
 """
 from importlib import import_module as _import_module
-from pkgutil import iter_modules as _iter_modules
 
-# Eager, not lazy: the function shares its name with its module, and the first import of
-# the submodule `rocketbook.sweep` (e.g. by rocketbook.bands) would set the package's
-# `sweep` attribute to the module before the lazy lookup below ever ran.  sweep.py
-# imports only NumPy at its top.
-from .sweep import sweep
+from rocketbook.lazy import submodules as _submodules
 
 _LAZY = {
-    "WaterRocket": ("rocketbook.water_rocket", "WaterRocket"),
-    "GasRocket": ("rocketbook.gas", "GasRocket"),
-    "Flight": ("rocketbook.flight", "Flight"),
-    "Event": ("rocketbook.flight", "Event"),
-    "ConvergenceError": ("rocketbook.integrate", "ConvergenceError"),
-    "bottle_geometry": ("rocketbook.water", "bottle_geometry"),
+    "WaterRocket": ("rocketbook.models.water_rocket", "WaterRocket"),
+    "GasRocket": ("rocketbook.models.gas", "GasRocket"),
+    "Flight": ("rocketbook.models.flight", "Flight"),
+    "Event": ("rocketbook.models.flight", "Event"),
+    "ConvergenceError": ("rocketbook.numerics.integrate", "ConvergenceError"),
+    "bottle_geometry": ("rocketbook.models.water", "bottle_geometry"),
+    "sweep": ("rocketbook.models.sweep", "sweep"),
 }
-_SUBMODULES = frozenset(m.name for m in _iter_modules(__path__)) - {"sweep"}
+_submodule, _submodule_names = _submodules(__name__, __path__)
 
-__all__ = sorted(_LAZY) + ["sweep"]
+__all__ = sorted(_LAZY)
 
 
 def __getattr__(name):
     if name in _LAZY:
         module, attr = _LAZY[name]
         value = getattr(_import_module(module), attr)
-    elif name in _SUBMODULES:
-        value = _import_module(f"rocketbook.{name}")
     else:
-        raise AttributeError(f"module 'rocketbook' has no attribute {name!r}")
+        value = _submodule(name)
     globals()[name] = value
     return value
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__) | _SUBMODULES)
+    return sorted(set(globals()) | set(__all__) | set(_submodule_names()))

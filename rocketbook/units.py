@@ -4,7 +4,7 @@ other units (the CU course's data sheets and gauges read psi and pounds-force).
 Both are rounded to seven figures, as the measured data's readers have always used them
 (exact: 6894.757293… Pa and 4.4482216… N): a relative 4e-8, far below any measurement's
 precision.  The paper's own atmosphere, 1 atm = 1.0e5 Pa, is ``rocketbook.paper.ATM``; the
-ASEN 2012 port keeps its authors' own psi (``rocketbook.asen2012.PSI``), as a port must.
+ASEN 2012 port keeps its authors' own psi (``rocketbook.reference.asen2012.PSI``), as a port must.
 """
 
 PSI = 6894.757          # Pa per pound-force per square inch

@@ -1,4 +1,4 @@
-"""The accuracy contract (rocketbook.integrate.CONTRACT): the cases that once went silently
+"""The accuracy contract (rocketbook.numerics.integrate.CONTRACT): the cases that once went silently
 wrong, the error estimate, and a clear error where the target cannot be met."""
 import warnings
 
@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook import integrate
-from rocketbook.quadrature import water_quadrature
-from rocketbook.reference import gas_solve_ivp, water_solve_ivp
+from rocketbook.numerics import integrate
+from rocketbook.reference.quadpack import water_quadrature
+from rocketbook.reference.ivp import gas_solve_ivp, water_solve_ivp
 
 
 def quiet_fly(rocket, **kw):
@@ -59,7 +59,7 @@ def test_the_estimate_bounds_the_error(model, kw):
     f = r.fly()
     p = {k: np.atleast_1d(np.asarray(v, dtype=float) if not isinstance(v, bool) else v)
          for k, v in r.params().items()}
-    mod = __import__(f"rocketbook.{model}", fromlist=["solve_batch"])
+    mod = __import__(f"rocketbook.models.{model}", fromlist=["solve_batch"])
     sol, q = mod.solve_batch(mod.validate(p) if model == "gas" else p)
     exact = mod._level(q, 64)(3, np.array([0]))
     actual = max(abs(float(sol[k][0]) - float(exact[k][0])) / integrate.scales(exact)[k][0]

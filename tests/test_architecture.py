@@ -1,6 +1,7 @@
-"""The package's seams (issue 18; ARCHITECTURE.md): no import cycle, lazy imports included;
-no module reaches into another's private names; every submodule is ``rb.<name>``; and the
-reader's API as a student meets it in a cell."""
+"""The package's seams (issue 18; ARCHITECTURE.md): the folders are the layers; no import
+cycle, lazy imports included; no module reaches into another's private names; every module
+is an attribute (``rb.models.whole``); and the reader's API as a student meets it in a
+cell."""
 from __future__ import annotations
 
 import ast
@@ -86,18 +87,28 @@ def test_the_cycle_finder_finds_a_cycle():
 
 def test_no_import_cycle_lazy_imports_included():
     graph, _ = _graph()
-    assert "rocketbook.whole" in graph["rocketbook.water_rocket"]   # the finder sees edges
+    assert "rocketbook.models.whole" in graph["rocketbook.models.water_rocket"]   # the finder sees edges
     assert not _cycles(graph), _cycles(graph)
 
 
 def _layers() -> dict[str, int]:
-    """ARCHITECTURE.md's layer table: module -> layer number."""
+    """ARCHITECTURE.md's layer table: a folder (``models/``) or a top-level module
+    (``paper``) -> its layer number."""
     text = (REPO_ROOT / "ARCHITECTURE.md").read_text(encoding="utf-8")
     out = {}
-    for number, modules in re.findall(r"^\| (\d+) [^|]+\| ([^|]+) \|", text, re.M):
-        for name in re.findall(r"`(\w+)`", modules):
+    for number, places in re.findall(r"^\| (\d+) [^|]+\| ([^|]+) \|", text, re.M):
+        for name in re.findall(r"`(\w+)/?`", places):
             out[f"rocketbook.{name}"] = int(number)
     return out
+
+
+def test_every_module_is_in_a_folder_of_its_layer():
+    """The tree is the architecture: outside the layer folders only the constants."""
+    layers = _layers()
+    top = sorted(p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__")
+    assert top and all(layers[f"rocketbook.{name}"] == 0 for name in top), top
+    folders = sorted(p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file())
+    assert set(folders) == {m.split(".")[1] for m in layers} - set(top), folders
 
 
 def test_every_import_goes_to_its_own_layer_or_an_earlier_one():
@@ -107,10 +118,8 @@ def test_every_import_goes_to_its_own_layer_or_an_earlier_one():
 
     def layer(module):
         if module == "rocketbook":
-            return layers["rocketbook.sweep"]          # __init__ re-exports the models
-        if module.startswith("rocketbook.generated."):
-            return layers["rocketbook.generated"]
-        return layers.get(module)
+            return layers["rocketbook.models"]          # __init__ re-exports the models
+        return layers.get(".".join(module.split(".")[:2]))
 
     unplaced = sorted(m for m in graph if layer(m) is None)
     assert not unplaced, f"modules in no layer of ARCHITECTURE.md: {unplaced}"
@@ -122,8 +131,8 @@ def test_every_import_goes_to_its_own_layer_or_an_earlier_one():
 
 def test_whole_builds_on_water_never_the_reverse():
     graph, _ = _graph()
-    assert "rocketbook.water" in graph["rocketbook.whole"]
-    assert "rocketbook.whole" not in graph["rocketbook.water"]
+    assert "rocketbook.models.water" in graph["rocketbook.models.whole"]
+    assert "rocketbook.models.whole" not in graph["rocketbook.models.water"]
 
 
 def test_no_module_imports_another_modules_private_names():
@@ -132,16 +141,24 @@ def test_no_module_imports_another_modules_private_names():
 
 
 def test_every_submodule_is_an_attribute_of_the_package():
-    names = {p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__"}
-    names |= {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").is_file()}
-    assert rb.sweep.__module__ == "rocketbook.sweep"   # the function its module is named for
-    for name in sorted(names - {"sweep"}):
-        assert getattr(rb, name).__name__ == f"rocketbook.{name}", name
-        assert name in dir(rb), name
-    assert rb.ConvergenceError is rb.integrate.ConvergenceError
-    assert rb.bottle_geometry is rb.water.bottle_geometry
+    """``rb.models.whole``, ``rb.reference.ivp``: reachable without importing them first."""
+    import importlib
+    names = sorted(name for name in _modules() if name != "rocketbook"
+                   and not name.endswith("__main__"))
+    assert "rocketbook.models.whole" in names and "rocketbook.generated.drag" in names
+    for name in names:
+        obj = rb
+        for part in name.split(".")[1:]:
+            assert part in dir(obj), name
+            obj = getattr(obj, part)
+        assert obj is importlib.import_module(name), name
+    assert rb.sweep.__module__ == "rocketbook.models.sweep"
+    assert rb.ConvergenceError is rb.numerics.integrate.ConvergenceError
+    assert rb.bottle_geometry is rb.models.water.bottle_geometry
     with pytest.raises(AttributeError, match="no_such_module"):
         rb.no_such_module
+    with pytest.raises(AttributeError, match="no_such_module"):
+        rb.models.no_such_module
 
 
 @pytest.mark.parametrize("model", [rb.WaterRocket, rb.GasRocket])

@@ -1,4 +1,4 @@
-"""Prediction bands (rocketbook.bands): uncertainties as data, propagated through sweep."""
+"""Prediction bands (rocketbook.measurements.bands): uncertainties as data, propagated through sweep."""
 import functools
 import math
 
@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook import asen2012, bands
+from rocketbook.reference import asen2012
+from rocketbook.measurements import bands
 
 PSI = asen2012.PSI
 
@@ -123,9 +124,9 @@ def test_monte_carlo_spread_matches_the_one_at_a_time_swings(course):
 
 
 def test_sweep_stays_the_function_after_its_module_is_imported():
-    # a fresh interpreter: rocketbook.bands imports the submodule rocketbook.sweep first
+    # a fresh interpreter: rocketbook.bands imports the submodule rocketbook.models.sweep first
     import subprocess
     import sys
-    code = ("import rocketbook.bands, rocketbook.sweep, rocketbook as rb; "
+    code = ("import rocketbook.measurements.bands, rocketbook.models.sweep, rocketbook as rb; "
             "assert callable(rb.sweep), rb.sweep")
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -1,4 +1,4 @@
-"""The faithful ports of the paper's programs (rocketbook.basic): the BASIC semantics they rely
+"""The faithful ports of the paper's programs (rocketbook.reference.basic): the BASIC semantics they rely
 on, the structure of the two-pass scheme, convergence to the book's accurate water model, and
 the paper's readings (which agree, which differ: a changed verdict fails a test).
 
@@ -16,7 +16,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import rocketbook as rb
-from rocketbook import basic, paper
+from rocketbook import paper
+from rocketbook.reference import basic
 
 F32 = np.float32
 

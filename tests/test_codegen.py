@@ -1,4 +1,4 @@
-"""rocketbook.codegen: deterministic output, drift detection, free-symbol refusal, verify."""
+"""rocketbook.symbolic.codegen: deterministic output, drift detection, free-symbol refusal, verify."""
 import importlib
 import json
 import os
@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from rocketbook import codegen
-from rocketbook.symbols import P, P_A, rho, x, x0, gamma, S
+from rocketbook.symbolic import codegen
+from rocketbook.symbolic.symbols import P, P_A, rho, x, x0, gamma, S
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -47,8 +47,8 @@ def test_render_is_deterministic_and_sorted():
 def test_render_does_not_depend_on_hash_seed():
     code = ("import sys; sys.path.insert(0, %r)\n"
             "import sympy as sp\n"
-            "from rocketbook import codegen\n"
-            "from rocketbook.symbols import P, P_A, rho, x, x0, gamma\n"
+            "from rocketbook.symbolic import codegen\n"
+            "from rocketbook.symbolic.symbols import P, P_A, rho, x, x0, gamma\n"
             "e = sp.sqrt(2*(P - P_A)/rho) + (x0/x)**gamma*sp.sqrt(2*(P - P_A)/rho)\n"
             "m = codegen.module('m', source='s').add('f', e, args=(P, P_A, rho, x, x0, gamma))\n"
             "print(m.render())\n") % str(REPO)
@@ -152,7 +152,7 @@ def test_sympy_tables_round_trip_and_refuse_what_cannot(gendir):
     assert set(loaded) == {"air_pressure", "exhaust_velocity", "jet_squared"}
     assert loaded["exhaust_velocity"] == m.functions["exhaust_velocity"].expr
     assert loaded["jet_squared"] == m.kept["jet_squared"].expr
-    # the symbols come back with their assumptions: the very symbols of rocketbook.symbols
+    # the symbols come back with their assumptions: the very symbols of rocketbook.symbolic.symbols
     assert loaded["air_pressure"].free_symbols == {P, x0, x, gamma}
     assert loaded.equations["jet_squared"] == "(2-1)"
     with pytest.raises(KeyError, match="stores no expression 'nope'.*air_pressure"):
@@ -221,8 +221,8 @@ def test_generated_code_agrees_with_the_stored_expressions(name):
 
 
 def test_symtools_equal_proves_and_refutes():
-    from rocketbook.symtools import equal
-    from rocketbook.symbols import gamma as g
+    from rocketbook.symbolic.symtools import equal
+    from rocketbook.symbolic.symbols import gamma as g
     k = 2 / (g + 1)
     assert equal(k**(1 / (g - 1)) * k, k**(g / (g - 1)))          # powers SymPy won't combine alone
     assert equal(sp.sqrt(P / rho) * sp.sqrt(rho), sp.sqrt(P))

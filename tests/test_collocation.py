@@ -1,4 +1,4 @@
-"""The whole flight's two rules in one batch (rocketbook.collocation.PaddedRule, PairedRule).
+"""The whole flight's two rules in one batch (rocketbook.numerics.collocation.PaddedRule, PairedRule).
 
 The error estimate flies every rocket under a fine and a coarse rule; both run as one batch,
 the coarse rule laid out on the fine rule's slots.  These tests check that the layout
@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook import collocation, whole
-from rocketbook.integrate import gauss_grid
+from rocketbook.numerics import collocation
+from rocketbook.models import whole
+from rocketbook.numerics.integrate import gauss_grid
 
 ROCKETS = [
     dict(p0=4e5, fill=1 / 3, drag_coefficient=0.5, air_pulse=True, air_mass=True),

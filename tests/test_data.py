@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from rocketbook.data import LBF, PSI, SAMPLE_RATE, DATA_DIR, load_static_test, static_tests
+from rocketbook.measurements.data import LBF, PSI, SAMPLE_RATE, DATA_DIR, load_static_test, static_tests
 
 
 def test_six_tests_with_their_headers():
@@ -36,7 +36,7 @@ def test_burn_is_the_contiguous_run_around_the_peak():
 
 
 # --- the multi-year static tests and the wind-tunnel runs --------------------------------
-from rocketbook.data import (TUNNEL_REFERENCE_AREA, load_tunnel_run,  # noqa: E402
+from rocketbook.measurements.data import (TUNNEL_REFERENCE_AREA, load_tunnel_run,  # noqa: E402
                              multiyear_static_tests, static_test_sources, wind_tunnel_runs)
 
 

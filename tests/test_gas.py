@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook import readings
+from rocketbook.validation import readings
 from rocketbook import paper
 from rocketbook.generated import gas_flight as gf, gas_jet as gj
-from rocketbook.reference import gas_solve_ivp
+from rocketbook.reference.ivp import gas_solve_ivp
 
 READ = paper.GAS_READINGS
 QUANTITIES = ("burnout_t", "burnout_velocity", "burnout_height", "apex_t", "apex_height")

@@ -33,7 +33,7 @@ with warnings.catch_warnings():               # pcbasic 2.0.8 uses deprecated im
     warnings.simplefilter("ignore", DeprecationWarning)
     import pcbasic
 
-from rocketbook import basic
+from rocketbook.reference import basic
 
 pytestmark = pytest.mark.filterwarnings("ignore::DeprecationWarning:pcbasic.*")
 

@@ -1,10 +1,10 @@
 """Property-based tests over the accuracy contract's whole domain (hypothesis).
 
-Rockets are drawn over the domain the models promise relative 1e-9 on (rocketbook.water and
-rocketbook.gas, "Accuracy contract"): initial pressures up to 20 bar, any outside pressure
+Rockets are drawn over the domain the models promise relative 1e-9 on (rocketbook.models.water and
+rocketbook.models.gas, "Accuracy contract"): initial pressures up to 20 bar, any outside pressure
 from vacuum up, fill 0.01-0.99, mass ratios up to 10⁴, nozzles up to half the bottle, γ from
 1.05 to 1.67.  Each is flown and checked against the independent time-stepping solutions of
-rocketbook.reference (SciPy's solve_ivp, which shares the physics but no numerics) to 1e-8 of
+rocketbook.reference.ivp (SciPy's solve_ivp, which shares the physics but no numerics) to 1e-8 of
 each quantity's scale, plus invariants that need no reference: no NaN or inf in any series,
 no warning escapes ``fly()`` or ``sweep``, the apex is at least the burnout height, the
 reported error estimate meets the contract, and a refused input names its parameter.
@@ -24,8 +24,8 @@ from hypothesis import HealthCheck, assume, given, note, settings
 from hypothesis import strategies as st
 
 import rocketbook as rb
-from rocketbook import integrate
-from rocketbook.reference import gas_solve_ivp, water_solve_ivp
+from rocketbook.numerics import integrate
+from rocketbook.reference.ivp import gas_solve_ivp, water_solve_ivp
 
 TOL = 1e-8          # against the references (themselves good to ~1e-10 of these scales)
 CONTRACT = 1e-9
@@ -88,7 +88,7 @@ def check_invariants(f):
 
 
 def compare(f, ref, keys=integrate.QUANTITIES):
-    sc = f.scales()                       # the contract's scales (rocketbook.flight)
+    sc = f.scales()                       # the contract's scales (rocketbook.models.flight)
     got = dict(burnout_t=f.burnout.t, burnout_velocity=f.burnout.velocity,
                burnout_height=f.burnout.height, apex_t=f.apex.t, apex_height=f.apex.height)
     for key in keys:
@@ -179,7 +179,7 @@ def test_gas_refuses_bad_input_naming_the_parameter(name, value):
     check_refusal(rb.GasRocket, name, value)
 
 
-# --- the whole flight (rocketbook.whole): every option, against its own reference -----------
+# --- the whole flight (rocketbook.models.whole): every option, against its own reference -----------
 
 @st.composite
 def whole_rockets(draw):
@@ -216,8 +216,8 @@ def whole_rockets(draw):
 @settings(**COMMON, max_examples=min(settings().max_examples, 120))
 @given(whole_rockets())
 def test_whole_flight_against_solve_ivp(rocket):
-    from rocketbook import whole
-    from rocketbook.reference import whole_flight_solve_ivp
+    from rocketbook.models import whole
+    from rocketbook.reference.ivp import whole_flight_solve_ivp
     try:
         f = fly_strictly(rocket)
     except ValueError as e:

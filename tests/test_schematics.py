@@ -1,4 +1,4 @@
-"""The schematics (rocketbook.schematics): each labels every symbol its figure needs, written
+"""The schematics (rocketbook.teaching.schematics): each labels every symbol its figure needs, written
 as the equations write it, is a self-contained SVG, and is shown in the chapter where its
 symbols are introduced, with the text referring to it."""
 
@@ -12,8 +12,8 @@ import pytest
 import sympy as sp
 
 from conftest import BOOK_DIR
-from rocketbook import schematics
-from rocketbook import symbols as s
+from rocketbook.teaching import schematics
+from rocketbook.symbolic import symbols as s
 
 # What each figure must label: the paper's figure captions and the equations they serve.
 REQUIRED = {

@@ -4,8 +4,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import rocketbook as rb
-from rocketbook import stand
-from rocketbook.data import SAMPLE_RATE, multiyear_static_tests, static_tests
+from rocketbook.measurements import stand
+from rocketbook.measurements.data import SAMPLE_RATE, multiyear_static_tests, static_tests
 
 
 def test_high_pass_against_an_ode_solution_of_a_smooth_force():

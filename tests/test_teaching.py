@@ -5,7 +5,7 @@
 - Plumbing cells (glue lists, table formatters, HTML helpers) are hidden, so a page shows the
   physics, the results and the figures; cells that assert a derivation stay visible.
 - A chapter whose parameters reach a pressure says so on its page when a pressure is above
-  the safe limit for a PET bottle (rocketbook.safety), whoever set the value.
+  the safe limit for a PET bottle (rocketbook.teaching.safety), whoever set the value.
 - The instructors' part is marked on each of its pages; the university-level extension boxes
   of the gas chapters exist.
 - Code lines stay within the narrow column a reader sees.
@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from conftest import BOOK_DIR, chapter_notebooks
-from rocketbook import safety
+from rocketbook.teaching import safety
 
 NOTEBOOKS = chapter_notebooks()
 
@@ -214,7 +214,7 @@ def test_some_chapters_set_pressures():
 
 @pytest.mark.parametrize("path", PRESSURED, ids=_ids(PRESSURED))
 def test_pressures_above_the_safe_limit_are_flagged(path):
-    """The page shows rocketbook.safety's warning for its own pressures, so a student who raises
+    """The page shows rocketbook.teaching.safety's warning for its own pressures, so a student who raises
     one sees it too. The call must name the parameters (not a constant)."""
     nb = _read(path)
     names = [n for n in _parameters(nb) if _PRESSURE_NAME.search(n)]

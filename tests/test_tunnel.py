@@ -1,10 +1,10 @@
-"""The drag reduction of the wind-tunnel runs (rocketbook.tunnel)."""
+"""The drag reduction of the wind-tunnel runs (rocketbook.measurements.tunnel)."""
 import numpy as np
 import pytest
 from scipy import stats
 
-from rocketbook import tunnel
-from rocketbook.data import TUNNEL_REFERENCE_AREA, TUNNEL_STEP, TunnelRun, wind_tunnel_runs
+from rocketbook.measurements import tunnel
+from rocketbook.measurements.data import TUNNEL_REFERENCE_AREA, TUNNEL_STEP, TunnelRun, wind_tunnel_runs
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,9 @@ import pytest
 import sympy as sp
 
 import rocketbook as rb
-from rocketbook import basic, paper, readings
+from rocketbook import paper
+from rocketbook.reference import basic
+from rocketbook.validation import readings
 
 WATER_CAUSES = {
     "burn_time": "reproduced", "exhaust_velocity_start": "reproduced",

@@ -1,4 +1,4 @@
-"""The V&V catalogue (rocketbook.vv, chapter 15): it evaluates, every row links to a page of
+"""The V&V catalogue (rocketbook.validation.vv, chapter 15): it evaluates, every row links to a page of
 the book, verdicts come from the allowed set, the counts add up, and a broken package function
 turns its row to a failure (the table can fail)."""
 import re
@@ -6,7 +6,7 @@ import re
 import numpy as np
 import pytest
 
-from rocketbook import vv
+from rocketbook.validation import vv
 
 FAST = ["closed-forms", "convergence", "ports", "references", "peer"]
 
@@ -80,7 +80,7 @@ def test_a_broken_closed_form_fails_its_row(monkeypatch):
 
 
 def test_a_broken_reference_solver_fails_its_row(monkeypatch):
-    from rocketbook import reference
+    from rocketbook.reference import ivp as reference
 
     real = reference.whole_flight_solve_ivp
 

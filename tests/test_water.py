@@ -5,10 +5,11 @@ import pytest
 from scipy.integrate import simpson
 
 import rocketbook as rb
-from rocketbook import paper, readings
+from rocketbook import paper
+from rocketbook.validation import readings
 from rocketbook.generated import water_flight as wf, water_jet as wj
-from rocketbook.quadrature import water_quadrature
-from rocketbook.reference import water_solve_ivp
+from rocketbook.reference.quadpack import water_quadrature
+from rocketbook.reference.ivp import water_solve_ivp
 
 
 @pytest.fixture(scope="module")
@@ -245,7 +246,7 @@ def test_bad_input_raises_naming_the_parameter(name, value, named):
 
 @pytest.mark.parametrize("name,value,named", BAD)
 def test_bad_input_in_a_sweep_raises_before_integrating(name, value, named, monkeypatch):
-    import rocketbook.water as water
+    import rocketbook.models.water as water
     monkeypatch.setattr(water, "solve_batch", lambda *a, **k: pytest.fail("integrated bad input"))
     with pytest.raises(ValueError, match=rf"\b{named}\b"):
         rb.sweep(rb.WaterRocket(), **{name: [paper.WATER[name], value]})
@@ -259,7 +260,7 @@ def test_error_message_states_the_valid_range():
 
 
 def test_bottle_geometry_is_a_cylinder_of_the_bottles_volume():
-    from rocketbook.water import bottle_geometry
+    from rocketbook.models.water import bottle_geometry
 
     g = bottle_geometry(0.002, 0.105, 0.021, 0.8)
     assert g["bottle_area"] * g["length"] == pytest.approx(0.002, rel=1e-14)

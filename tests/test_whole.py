@@ -1,4 +1,4 @@
-"""The whole flight (rocketbook.whole, chapters 8-12): its limits with closed forms, its
+"""The whole flight (rocketbook.models.whole, chapters 8-12): its limits with closed forms, its
 agreement with the independent solve_ivp reference, the peer model, and bad options.
 
 The random-rocket agreement over the whole domain is in tests/test_properties.py."""
@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook import asen2012, whole
-from rocketbook.reference import whole_flight_solve_ivp
+from rocketbook.reference import asen2012
+from rocketbook.models import whole
+from rocketbook.reference.ivp import whole_flight_solve_ivp
 
 PAPER_FIELDS = ("p0", "fill", "p_atm", "bottle_area", "length", "nozzle_area", "dry_mass",
                 "T0", "gamma", "rho", "g")
@@ -64,7 +65,7 @@ def test_the_whole_engine_with_every_option_off_is_the_paper():
     """The engine itself (forced, options at their defaults) against the paper's solver."""
     params = rb.WaterRocket(p0=3e5, fill=0.3).params()
     p = {k: np.atleast_1d(float(v)) for k, v in params.items() if k in PAPER_FIELDS}
-    q = whole.validate(dict(rb.water.validate(p), **{k: v for k, v in params.items()
+    q = whole.validate(dict(rb.models.water.validate(p), **{k: v for k, v in params.items()
                                                        if k not in PAPER_FIELDS}))
     out = whole.solve({k: np.ravel(v) for k, v in q.items()})
     f = rb.WaterRocket(p0=3e5, fill=0.3).fly()
@@ -215,7 +216,7 @@ PEER = dict(p0=428164.4279063724, fill=0.5, p_atm=83426.56324745742,
 
 
 def test_the_peer_models_published_case():
-    """CU Boulder ASEN 2012 (rocketbook.asen2012): its converged solution is within the
+    """CU Boulder ASEN 2012 (rocketbook.reference.asen2012): its converged solution is within the
     default-tolerance error of the published numbers; ours differs by the stand model."""
     tight = asen2012.fly(rtol=1e-10, atol=1e-12)
     assert tight["max_height"] == pytest.approx(asen2012.PUBLISHED["max_height"], abs=0.05)

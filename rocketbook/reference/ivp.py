@@ -1,6 +1,6 @@
 """Independent solutions by step-by-step time integration (``scipy.integrate.solve_ivp``).
 
-The models solve the water phase as quadratures over x (``rocketbook.water``).  These
+The models solve the water phase as quadratures over x (``rocketbook.models.water``).  These
 functions integrate the same generated right-hand sides in *time*, with an adaptive
 Runge-Kutta method and event location, so the two methods share the physics but nothing of
 the numerics.  They serve as the accuracy reference in the tests and as the baseline of
@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import paper
+from rocketbook import paper
 
 
 def _last_stretch(V, X, push, g, dt):
@@ -44,7 +44,7 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     like (t_b - t)² there.  Lift-off is an event: the integration on the pad stops where the
     net force turns upward and restarts in flight from there.
     """
-    from .generated import water_flight as wf, water_jet as wj
+    from rocketbook.generated import water_flight as wf, water_jet as wj
 
     r = rocket
     x0 = r.x0
@@ -171,7 +171,7 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
     with ``GasRocket`` (the same generated equations) but none of its numerics: no
     closed-form P(ρ), no quadrature.
     """
-    from .generated import gas_flight as gf, gas_jet as gj
+    from rocketbook.generated import gas_flight as gf, gas_jet as gj
 
     r = rocket
     PA, gam, S, V0 = r.p_atm, r.gamma, r.nozzle_area, r.volume
@@ -351,8 +351,8 @@ def whole_flight_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-14,
     landing) by integrating the equations of motion in time, events located by solve_ivp.
 
     An independent reference for the whole-flight model: the physics is typed here from the
-    written specification, with nothing of ``rocketbook.water``, ``rocketbook.gas``,
-    ``rocketbook.integrate`` or the generated modules (those are the things it checks).
+    written specification, with nothing of ``rocketbook.models.water``, ``rocketbook.models.gas``,
+    ``rocketbook.numerics.integrate`` or the generated modules (those are the things it checks).
 
     ``rocket`` needs p0, fill, p_atm, bottle_area, length, nozzle_area, dry_mass, T0, gamma,
     rho, g; the options air_pulse, drag_coefficient, frontal_area (None: bottle_area),

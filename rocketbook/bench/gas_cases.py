@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .bench_timing import ACCURACY, best_time, calibrate_rtol
+from rocketbook.bench.timing import ACCURACY, best_time, calibrate_rtol
 
 
 def gas_cases(report):
     import rocketbook as rb
-    from rocketbook.reference import gas_solve_ivp
+    from rocketbook.reference.ivp import gas_solve_ivp
 
     rocket = rb.GasRocket()
     fly = best_time(rocket.fly, number=5)
@@ -35,7 +35,7 @@ def gas_cases(report):
            f"max rel. error vs solve_ivp(rtol=1e-12): {book_err:.1e} (target {ACCURACY:g})")
     report(f"gas: same sweep, solve_ivp loop (DOP853, rtol={rtol:g}, error {err:.1e})", loop,
            f"rb.sweep is {loop / sweep:.0f}x faster")
-    from rocketbook import basic
+    from rocketbook.reference import basic
     port = best_time(basic.grocket, repeat=3)
     port_sweep = best_time(lambda: [basic.grocket(p0=float(p)) for p in pressures], repeat=1)
     report("gas: faithful port of GROCKET.BAS, one flight", port,

@@ -10,7 +10,7 @@ How: the water phase is separable.  With σ a parameter running over the burn,
     t = ∫ (dx/dσ) / f(x) dσ,   V = ∫ a(x) dt,   X = ∫ V dt,
 
 where f = dx/dt (2-2′) and a = dV/dt (3-1′) are functions of x alone.  They are evaluated by
-the nested Gauss-Legendre quadrature of ``rocketbook.integrate`` on panels of x (or of w, below),
+the nested Gauss-Legendre quadrature of ``rocketbook.numerics.integrate`` on panels of x (or of w, below),
 graded towards the singular points the integrands have near the ends of the burn:
 
 - the jet speed vanishes like √(x_e - x) where the air is back at P_A (x = x_e); the
@@ -23,7 +23,7 @@ graded towards the singular points the integrands have near the ends of the burn
 - the integrands are singular at x = 0, close to the start when the bottle is nearly full:
   the panels are graded towards x0 the same way.
 
-Accuracy contract (``rocketbook.integrate.CONTRACT``, ``DOMAIN``): burnout time, velocity and
+Accuracy contract (``rocketbook.numerics.integrate.CONTRACT``, ``DOMAIN``): burnout time, velocity and
 height, apex time and height are within a relative 1e-9 of the exact solution of the model's
 equations, each against its scale (a velocity against the larger of the speed reached and
 g·t_b, a height against the larger of the height reached and g·t_b²/2), for initial pressures
@@ -33,8 +33,8 @@ its error (the result against one with fewer nodes, then against the panels halv
 refines until the estimate is below ``integrate.TOLERANCE``, or raises
 ``integrate.ConvergenceError`` naming the rocket;
 ``Flight.error_estimate`` reports it.  tests/test_properties.py checks the contract against
-the independent time-stepping solution (``rocketbook.reference``) over random rockets of the
-whole domain; chapter 6 shows the hardest cases.  A batch of rockets (``rocketbook.sweep``) is
+the independent time-stepping solution (``rocketbook.reference.ivp``) over random rockets of the
+whole domain; chapter 6 shows the hardest cases.  A batch of rockets (``rocketbook.models.sweep``) is
 one set of array operations, with the same estimate for every rocket.
 
 Two situations the paper's case does not meet are handled:
@@ -50,14 +50,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from .flight import Event, Flight
-from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
+from rocketbook.models.flight import Event, Flight
+from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
                         levels, method_text, solve)
-from .parameters import check, check_less, check_tolerance
+from rocketbook.models.parameters import check, check_less, check_tolerance
 
 
 def _generated():
-    from .generated import water_flight, water_jet
+    from rocketbook.generated import water_flight, water_jet
     return water_jet, water_flight
 
 
@@ -238,14 +238,14 @@ def _phases(q, idx):
 
 
 def _level(q, nodes):
-    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge` (see
-    :func:`rocketbook.integrate.levels`)."""
+    """``at_level(level, idx)`` for :func:`rocketbook.numerics.integrate.converge` (see
+    :func:`rocketbook.numerics.integrate.levels`)."""
     return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes)
 
 
 def describe_rows(p):
     """``describe(i)``: row i of a batch ``p`` as the ``WaterRocket(...)`` that names it in a
-    :class:`~rocketbook.integrate.ConvergenceError`."""
+    :class:`~rocketbook.numerics.integrate.ConvergenceError`."""
     def describe(i):
         return "WaterRocket(" + ", ".join(f"{k}={float(v[i]):.6g}" for k, v in p.items()) + ")"
     return describe

@@ -9,7 +9,7 @@ WHOLE = tuple(f"{e}_{k}" for e in ("tube_exit", "rail_exit", "water_out", "burno
                                     "landing")
               for k in ("t", "height", "velocity", "speed", "downrange")) + (
     "liftoff_t", "thrust_work", "drag_work", "powered_drag_work")
-"""Further quantities of a rocket with the whole flight's options (``rocketbook.whole``)."""
+"""Further quantities of a rocket with the whole flight's options (``rocketbook.models.whole``)."""
 
 
 def sweep(rocket, quantity: str = "apex_height", tolerance: float | None = None,
@@ -21,14 +21,14 @@ def sweep(rocket, quantity: str = "apex_height", tolerance: float | None = None,
     returns the apex heights as a (3, 100) array.  ``quantity`` is one of
     ``apex_height`` (default), ``apex_t``, ``burnout_t``, ``burnout_velocity``,
     ``burnout_height``, or ``error_estimate`` (the solver's estimate of the relative error of
-    those five, which every element meets: see the accuracy contract in rocketbook.water).
+    those five, which every element meets: see the accuracy contract in rocketbook.models.water).
     A ``WaterRocket`` with any option of the whole flight away from its default (on the
-    rocket or in some element of the arrays) is flown by ``rocketbook.whole``, which also
-    gives every quantity of ``rocketbook.sweep.WHOLE``, e.g. ``landing_downrange``, and
+    rocket or in some element of the arrays) is flown by ``rocketbook.models.whole``, which also
+    gives every quantity of ``rocketbook.models.sweep.WHOLE``, e.g. ``landing_downrange``, and
     ``tolerance`` sets its error target.
     Every element is validated before anything is integrated: a bad value raises ValueError
     naming the parameter; an element the solver cannot resolve raises
-    ``rocketbook.integrate.ConvergenceError``.
+    ``rocketbook.numerics.integrate.ConvergenceError``.
     """
     if quantity not in QUANTITIES + WHOLE:
         raise ValueError(f"quantity must be one of {QUANTITIES + WHOLE}, got {quantity!r}")

@@ -1,4 +1,4 @@
-"""Predictions as bands: input uncertainties propagated through ``rocketbook.sweep``.
+"""Predictions as bands: input uncertainties propagated through ``rocketbook.models.sweep``.
 
 An uncertainty is data: a name, a range ``low``..``high`` and a distribution over it
 (:class:`Uncertain`).  A *mapping* turns values of the named inputs (NumPy arrays, all of one
@@ -84,7 +84,7 @@ def predict(rocket, quantity: str, mapping, values: dict,
     wherever they appear and however many rockets are flown with them: the same rocket at
     another row or in a batch of another size goes through matrix products of other
     shapes, which a BLAS kernel may round differently by an ulp."""
-    from .sweep import sweep
+    from rocketbook.models.sweep import sweep
 
     params = mapping(**values)
     given = [k for k, v in params.items() if v is not None]
@@ -143,8 +143,8 @@ def course_rocket(**case_overrides):
     """The ``WaterRocket`` of ``asen2012.verification_case(**case_overrides)`` under chapter
     11's mapping (their discharge coefficient on the area, their R/M, fixed air density,
     their stand as our rail, air pulse and air mass on)."""
-    from . import asen2012
-    from .water_rocket import WaterRocket
+    from rocketbook.reference import asen2012
+    from rocketbook.models.water_rocket import WaterRocket
 
     case = asen2012.verification_case(**case_overrides)
     return WaterRocket(**asen2012.water_rocket_options(case))

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .paper import ATM  # the paper's atmosphere [Pa], 1 atm = 1.0e5 Pa
+from rocketbook.paper import ATM  # the paper's atmosphere [Pa], 1 atm = 1.0e5 Pa
 
 BURST_PRESSURE_RANGE = (6.0 * ATM, 8.0 * ATM)
 """Where a PET bottle may burst, the paper's 6.0-8.0 atm, absolute [Pa]."""

@@ -1,4 +1,4 @@
-"""The static thrust stand, modelled: what the load cells of ``rocketbook.data`` report for a
+"""The static thrust stand, modelled: what the load cells of ``rocketbook.measurements.data`` report for a
 rocket that does not move (chapter 13).
 
 A stand does not read the thrust.  It reads the force on the bottle, thrust plus the weight
@@ -20,9 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .data import SAMPLE_RATE, moving_average, run_around
-from .units import PSI
-from .generated.stand_response import high_pass_decay, high_pass_gain
+from rocketbook.measurements.data import SAMPLE_RATE, moving_average, run_around
+from rocketbook.units import PSI
+from rocketbook.generated.stand_response import high_pass_decay, high_pass_gain
 
 SMOOTHING = 0.010        # [s] moving average before finding the peak (the stand rings)
 START_FRACTION = 0.10    # the burn starts where the rising reading passes 10 % of its peak
@@ -230,8 +230,8 @@ def standard_rocket(gauge_pressure=None, water_mass=None, ambient_pressure=None,
     throat as the nozzle), with ``STAND_PHYSICS`` on unless ``options`` say otherwise; any
     argument left None takes its ``STANDARD_TEST`` value.  The gauge reads the pressure
     above the ambient one: p0 = ambient + gauge."""
-    from .water import bottle_geometry
-    from .water_rocket import WaterRocket
+    from rocketbook.models.water import bottle_geometry
+    from rocketbook.models.water_rocket import WaterRocket
 
     given = dict(gauge_pressure=gauge_pressure, water_mass=water_mass,
                  ambient_pressure=ambient_pressure, bottle_volume=bottle_volume,

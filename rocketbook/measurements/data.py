@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .units import LBF, PSI  # noqa: F401  (PSI re-exported: chapter 7 reads data.PSI)
+from rocketbook.units import LBF, PSI  # noqa: F401  (PSI re-exported: chapter 7 reads data.PSI)
 
-DATA_DIR = Path(__file__).resolve().parent / "measured"
+DATA_DIR = Path(__file__).resolve().parent.parent / "measured"
 SAMPLE_RATE = 1652.0    # Hz
 
 

@@ -3,7 +3,7 @@
 ``WaterRocket`` gains options, all off by default, each adding one piece of physics that a
 chapter derives (8: the air pulse, 9: drag and the coast, 10: the real nozzle and the launch).
 With every option at its default ``WaterRocket.fly()`` is the paper's model of
-``rocketbook.water``, bit for bit; with any option on, this module flies the rocket.
+``rocketbook.models.water``, bit for bit; with any option on, this module flies the rocket.
 
 The flight is a sequence of phases, each taking the state at its start and returning its
 segment and its end state; a phase an option switches off is absent (empty):
@@ -29,15 +29,15 @@ The rocket waits on the pad while the net force along the heading is not positiv
 
 How: each powered phase runs over its natural variable (x for the water, the air's density
 for the pulse, the distance up the tube), in which the gas state is known in closed form;
-the motion (V, θ) is solved over it by spectral collocation (``rocketbook.collocation``),
+the motion (V, θ) is solved over it by spectral collocation (``rocketbook.numerics.collocation``),
 all rockets of a batch at once, and time, position and the energy integrals follow by
-quadrature.  The substitutions of ``rocketbook.water`` and ``rocketbook.gas`` remove the
+quadrature.  The substitutions of ``rocketbook.models.water`` and ``rocketbook.models.gas`` remove the
 square-root ends of the jets (x = x_e - w², ρ = ρ_b + w²).  Every phase is solved with 16 and
 with 12 nodes per panel (10 and 8 from a tolerance of ``LOOSE`` up), both in one batch of
 twice the rows (``collocation.PairedRule``); their difference is the error estimate, and the
 panels are halved until it is below ``TOLERANCE`` for every rocket of the batch
 (``Flight.error_estimate``).
-tests/test_whole.py checks the results against ``rocketbook.reference.whole_flight_solve_ivp``
+tests/test_whole.py checks the results against ``rocketbook.reference.ivp.whole_flight_solve_ivp``
 (an independent time-stepping solution) over random rockets and every option.
 
 Limits of the model, each a clear error rather than a silent answer: a launch angle below 90
@@ -50,13 +50,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate, first_root,
+from rocketbook.numerics.collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate, first_root,
                           first_rule, interpolate, nodes, picard, quadrature, subgrid)
-from .integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
-from . import paper
-from .flight import Event, Flight
-from .parameters import check, check_flag, check_tolerance
-from .water import PAPER, describe_rows, singular_distances, validate as validate_paper
+from rocketbook.numerics.integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
+from rocketbook import paper
+from rocketbook.models.flight import Event, Flight
+from rocketbook.models.parameters import check, check_flag, check_tolerance
+from rocketbook.models.water import PAPER, describe_rows, singular_distances, validate as validate_paper
 
 OPTIONS = {
     "air_pulse": False,
@@ -99,7 +99,7 @@ K_STATE = 8
 
 
 def _gen():
-    from .generated import air_pulse, drag, gas_jet, real_jet, water_jet
+    from rocketbook.generated import air_pulse, drag, gas_jet, real_jet, water_jet
     return water_jet, air_pulse, gas_jet, drag, real_jet
 
 
@@ -275,7 +275,7 @@ class WaterPhase:
     def edges(self, r, a, b, level):
         """Panels graded towards x = 0 (left) and the pole of 1/M beyond the end of the
         water (right), measured in the phase's own variable (x, or w) as in
-        ``rocketbook.water``."""
+        ``rocketbook.models.water``."""
         xp = r["length"] + r["dry_total"] / (r["rho"] * r["bottle_area"])
         left, right = singular_distances(a, b, r["x_e"], xp, r["use_w"])
         return refine(graded_edges(left, right, pieces=2), level)
@@ -601,7 +601,7 @@ def _motion_rows(mask, phase, r, a, b, y, pad, free, level, grid, describe, sign
 
 
 def _root_rows(mask, seg, values, start, end, target, rising):
-    """:func:`rocketbook.collocation.first_root` for the rows ``mask`` of a segment (NaN
+    """:func:`rocketbook.numerics.collocation.first_root` for the rows ``mask`` of a segment (NaN
     elsewhere)."""
     out = np.full(len(mask), np.nan)
     idx = np.flatnonzero(mask)

@@ -1,7 +1,7 @@
 """Faithful ports of the paper's N88-BASIC programs 資料1 WROCKET.BAS and 資料2 GROCKET.BAS.
 
 ``wrocket(**overrides)`` and ``grocket(**overrides)`` run the programs and return a
-:class:`rocketbook.flight.Flight`; ``wrocket_run``/``grocket_run`` return the whole run
+:class:`rocketbook.models.flight.Flight`; ``wrocket_run``/``grocket_run`` return the whole run
 (:class:`Run`: everything the program PRINTs, which rule stopped each loop, the interpreter's
 messages); ``wrocket_table``/``grocket_table`` return the printout (:class:`Printout`), thinned
 with ``every=``.
@@ -94,7 +94,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .flight import Event, Flight
+from rocketbook.models.flight import Event, Flight
 
 __all__ = ["wrocket", "grocket", "wrocket_run", "grocket_run", "wrocket_table", "grocket_table",
            "Run", "Printout", "Table", "BasicError", "print_using", "side_by_side", "WROCKET_BAS",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import paper as _paper
+from rocketbook import paper as _paper
 
 PAPER_STYLE = dict(marker="o", mfc="none", mec="k", ms=8, ls="none", zorder=5)
 

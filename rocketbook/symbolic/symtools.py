@@ -1,12 +1,12 @@
 """Symbolic helpers for the deriving chapters (SymPy only; safe to import before ``emit()``).
 
-Like ``rocketbook.symbols`` and ``rocketbook.codegen``, this module imports nothing generated,
+Like ``rocketbook.symbolic.symbols`` and ``rocketbook.symbolic.codegen``, this module imports nothing generated,
 so a broken generated module can never stop a chapter from deriving and regenerating it.
 """
 import numpy as np
 import sympy as sp
 
-from .symbols import gamma
+from rocketbook.symbolic.symbols import gamma
 
 
 def _differs_numerically(a, b, points: int = 8, digits: int = 40) -> bool:

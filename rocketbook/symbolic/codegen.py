@@ -43,7 +43,7 @@ import sympy as sp
 from sympy.codegen import cfunctions
 from sympy.printing.numpy import NumPyPrinter
 
-GENERATED_DIR = Path(__file__).resolve().parent / "generated"
+GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 MODE_VARIABLE = "ROCKETBOOK_CODEGEN"
 
 
@@ -191,7 +191,7 @@ class Module:
             f"# Generated from {self.source} by `make codegen`. Do not edit.",
             f'"""SymPy expressions derived and verified in {self.source}.',
             "",
-            f'Load them with ``rocketbook.codegen.load("{self.name}")``; each entry is the',
+            f'Load them with ``rocketbook.symbolic.codegen.load("{self.name}")``; each entry is the',
             '``sympy.srepr`` text of one expression, with its equation number and description."""',
             "",
             "EXPRESSIONS = {",
@@ -340,7 +340,7 @@ def load(name: str) -> Expressions:
 
     Read from disk each time (never from ``sys.modules``), so a chapter executed after
     ``make codegen`` rewrote the file sees the new expressions.  Symbols come back with their
-    assumptions, so they are the very symbols of ``rocketbook.symbols``.
+    assumptions, so they are the very symbols of ``rocketbook.symbolic.symbols``.
     """
     if not name.isidentifier():
         raise ValueError(f"module name {name!r} is not an identifier")

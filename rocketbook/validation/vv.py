@@ -5,8 +5,8 @@ that calls the same package functions the chapters and the tests call, compares 
 and returns one or more :class:`Row`.  Nothing physical is computed here that the package
 does not compute; the only numbers typed in are tolerances and the chapters' choice of
 cases.  Expected values come from where the package holds them: the paper's printed readings
-(``rocketbook.paper``), the peer model's published figures (``rocketbook.asen2012``) and the
-measured records (``rocketbook.data``).
+(``rocketbook.paper``), the peer model's published figures (``rocketbook.reference.asen2012``) and the
+measured records (``rocketbook.measurements.data``).
 
 A row says what is compared with what, the tolerance (a number and its meaning), the result
 (the number obtained, computed when the catalogue is evaluated), a verdict from
@@ -15,7 +15,7 @@ A row says what is compared with what, the tolerance (a number and its meaning),
 without one a difference is ``differs — not explained``.  A check that cannot run raises:
 nothing is skipped silently.  The one exception is a check that ``requires`` a module
 (:func:`check`), which is left out while that module does not exist (the wind-tunnel drag
-band, ``rocketbook.tunnel``); :func:`missing_optional` lists what was left out, so a page can
+band, ``rocketbook.measurements.tunnel``); :func:`missing_optional` lists what was left out, so a page can
 say so.
 
     rows = evaluate()                 # or evaluate(groups=["readings", "ports"])
@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-BOOK_DIR = Path(__file__).resolve().parent.parent / "book"
+BOOK_DIR = Path(__file__).resolve().parents[2] / "book"
 
 # -- areas and verdicts -----------------------------------------------------------------------
 READINGS = "the paper's readings"
@@ -250,7 +250,9 @@ fractions; the best fractions agree to the 5 % the paper's "about" allows either
 @functools.lru_cache(maxsize=None)
 def _paper_runs() -> dict:
     import rocketbook as rb
-    from rocketbook import basic, paper, readings
+    from rocketbook import paper
+    from rocketbook.reference import basic
+    from rocketbook.validation import readings
 
     L = paper.WATER["length"]
     best = []
@@ -291,7 +293,7 @@ def _end_state_closed_form() -> dict:
 
 
 def _reading_rows(readings_, accurate, port, where, end_state=None):
-    from rocketbook import readings as rd
+    from rocketbook.validation import readings as rd
 
     rows = []
     for key, r in readings_.items():
@@ -351,8 +353,9 @@ def printed_formulas():
     """Chapter 6, §4: the two misprinted formulas against the paper's own numbers."""
     import sympy as sp
 
-    from rocketbook import codegen, paper
-    from rocketbook.symbols import gamma
+    from rocketbook import paper
+    from rocketbook.symbolic import codegen
+    from rocketbook.symbolic.symbols import gamma
 
     where = link("06-validation", "The two typos")
     f = _paper_runs()["accurate_w"]
@@ -446,7 +449,7 @@ def gas_port_vs_accurate():
 @check(PORTS, "ports")
 def port_precision():
     """Appendix A: single precision (the listing's) against double."""
-    from rocketbook import basic
+    from rocketbook.reference import basic
 
     s, d = _paper_runs()["port_w"], basic.wrocket(precision="double")
     e = _rel(s.apex.height, d.apex.height)
@@ -465,7 +468,7 @@ def pcbasic_apex_line():
     """Appendix A: the repaired listing run in PC-BASIC prints the port's apex line."""
     import tempfile
 
-    from rocketbook import basic
+    from rocketbook.reference import basic
 
     rows = []
     for program in PCBASIC_PROGRAMS:
@@ -668,7 +671,7 @@ PORT_STEPS = (4e-4, 2e-4, 1e-4, 5e-5)
 @check(CONVERGENCE, "convergence")
 def port_first_order_bound():
     """Chapter 6: the port's error under its first-order bound at every step."""
-    from rocketbook import basic
+    from rocketbook.reference import basic
 
     ref = _paper_runs()["accurate_w"]
     a_b = ref.acceleration[-1]
@@ -691,7 +694,7 @@ def port_first_order_bound():
 def quadrature_nodes():
     """Chapter 6: the fixed-rule quadrature converges exponentially in the node count."""
     import rocketbook as rb
-    from rocketbook import integrate
+    from rocketbook.numerics import integrate
 
     ref = _paper_runs()["accurate_w"]
     first = None
@@ -710,7 +713,7 @@ def quadrature_nodes():
 @check(CONVERGENCE, "convergence")
 def error_estimates_meet_the_contract():
     """Chapter 6's accuracy contract: the estimate reported with the paper's two cases."""
-    from rocketbook import integrate
+    from rocketbook.numerics import integrate
 
     runs = _paper_runs()
     e = max(runs["accurate_w"].error_estimate, runs["accurate_g"].error_estimate)
@@ -738,8 +741,8 @@ def sweep_is_fly():
 def three_methods():
     """Chapter 6: quadrature vs solve_ivp vs QUADPACK on four water rockets."""
     import rocketbook as rb
-    from rocketbook.quadrature import water_quadrature
-    from rocketbook.reference import water_solve_ivp
+    from rocketbook.reference.quadpack import water_quadrature
+    from rocketbook.reference.ivp import water_solve_ivp
 
     cases = [{}, dict(p0=4e5, fill=0.3), dict(p_atm=0.0), dict(fill=0.5)]
     worst = 0.0
@@ -766,8 +769,8 @@ def hard_cases():
     """Chapter 6: the hardest rockets against solve_ivp at rtol 1e-13, on the contract's
     scales."""
     import rocketbook as rb
-    from rocketbook import integrate
-    from rocketbook.reference import gas_solve_ivp, water_solve_ivp
+    from rocketbook.numerics import integrate
+    from rocketbook.reference.ivp import gas_solve_ivp, water_solve_ivp
 
     worst = 0.0
     for cls, cases, solve in ((rb.WaterRocket, HARD_WATER, water_solve_ivp),
@@ -792,7 +795,7 @@ def hard_cases():
 def gas_against_solve_ivp():
     """Chapter 5: the paper's gas rocket against its time-stepping solution."""
     import rocketbook as rb
-    from rocketbook.reference import gas_solve_ivp
+    from rocketbook.reference.ivp import gas_solve_ivp
 
     r = rb.GasRocket()
     f, ref = r.fly(), gas_solve_ivp(r)
@@ -809,7 +812,7 @@ def gas_against_solve_ivp():
 def water_energy_balance():
     """Chapter 2: K + W given out = U lost, in the time-stepping solution."""
     import rocketbook as rb
-    from rocketbook.reference import water_solve_ivp
+    from rocketbook.reference.ivp import water_solve_ivp
 
     ivp = water_solve_ivp(rb.WaterRocket())
     e = _rel(ivp["energy_out"], ivp["internal_energy_drop"])
@@ -832,7 +835,7 @@ WHOLE_CASES = {
 def whole_flight_against_solve_ivp():
     """Chapters 9, 10: the whole flight against whole_flight_solve_ivp."""
     import rocketbook as rb
-    from rocketbook.reference import whole_flight_solve_ivp
+    from rocketbook.reference.ivp import whole_flight_solve_ivp
 
     rows = []
     where = {"drag": link("09-drag-coast", "Checking the coast twice"),
@@ -854,7 +857,7 @@ def whole_flight_against_solve_ivp():
 def work_integrals():
     """Chapter 12: the model's thrust and drag work against the reference's."""
     import rocketbook as rb
-    from rocketbook.reference import whole_flight_solve_ivp
+    from rocketbook.reference.ivp import whole_flight_solve_ivp
 
     r = rb.WaterRocket(p0=4e5, fill=1 / 3, drag_coefficient=0.5, air_pulse=True)
     ref = whole_flight_solve_ivp(r, rtol=1e-13)
@@ -891,7 +894,7 @@ def generated_code_vs_mpmath():
     import mpmath
     import sympy as sp
 
-    from rocketbook import codegen
+    from rocketbook.symbolic import codegen
 
     rng = np.random.default_rng(7)
     checked, worst = 0, 0.0
@@ -928,7 +931,7 @@ def generated_code_vs_mpmath():
 def _peer():
     """Chapter 11's mapping of the CU Boulder verification case onto our options."""
     import rocketbook as rb
-    from rocketbook import asen2012
+    from rocketbook.reference import asen2012
 
     case = asen2012.verification_case()
     return case, rb.WaterRocket(**asen2012.water_rocket_options(case))
@@ -937,7 +940,7 @@ def _peer():
 @check(REFERENCES, "peer")
 def peer_published():
     """Chapter 11: the port of the CU Boulder model against its published figures."""
-    from rocketbook import asen2012
+    from rocketbook.reference import asen2012
 
     tight = asen2012.fly(rtol=1e-10, atol=1e-12)
     loose = asen2012.fly()
@@ -957,7 +960,7 @@ def peer_published():
 @check(REFERENCES, "peer")
 def peer_against_ours():
     """Chapter 11: our mapped rocket against the port's exact solution."""
-    from rocketbook import asen2012
+    from rocketbook.reference import asen2012
 
     case, peer = _peer()
     tight = asen2012.fly(rtol=1e-10, atol=1e-12)
@@ -991,7 +994,7 @@ def _stand_rocket(gauge, water_kg, **options):
     """Chapter 13's model of the course's rocket on the stand (``stand.standard_rocket``:
     the set-up of the records' READMEs, the stand's physics on) at a test's own recorded
     gauge pressure [Pa] and water mass [kg]."""
-    from rocketbook import stand
+    from rocketbook.measurements import stand
 
     return stand.standard_rocket(gauge_pressure=gauge, water_mass=water_kg, **options)
 
@@ -1001,7 +1004,8 @@ def _stand_years() -> dict:
     """Per year: the records' metrics, the stand's τ (chapter 13's rule: the median fitted
     τ, or a stand that holds its load), and the model's metrics through that stand at each
     test's own recorded water mass and gauge pressure."""
-    from rocketbook import data, stand
+    from rocketbook.measurements import data
+    from rocketbook.measurements import stand
 
     years = {}
     for s in data.multiyear_static_tests():
@@ -1051,7 +1055,8 @@ def ideal_stand_chapter7():
     """Chapter 7: the paper's model, read as an ideal stand, against the 2018 records'
     impulse; the difference is explained if the like-with-like comparison through the
     identified stand (chapter 13) agrees for 2018."""
-    from rocketbook import data, stand
+    from rocketbook.measurements import data
+    from rocketbook.measurements import stand
 
     tests = data.static_tests()
     s0 = tests[0]
@@ -1077,19 +1082,21 @@ def ideal_stand_chapter7():
                "model: chapter 13's physics, C_d = 1, test 1's inputs")
 
 
-# -- the wind-tunnel drag band (an optional check: rocketbook/tunnel.py) ----------------------
+# -- the wind-tunnel drag band (an optional check: rocketbook/measurements/tunnel.py) ----------------------
 ASSUMED_DRAG_COEFFICIENT = 0.5
 """The C_D chapters 9, 11 and 12 assume ("a bottle with fins, a common estimate"), as the
 CU Boulder course's verification case does (``asen2012.verification_case()["CD"]``)."""
 
 
-@check(MEASUREMENTS, "tunnel", requires="rocketbook.tunnel")
+@check(MEASUREMENTS, "tunnel", requires="rocketbook.measurements.tunnel")
 def tunnel_drag_band():
     """Chapter 14: the assumed C_D against the band the wind-tunnel runs give.
 
-    Registered with ``requires="rocketbook.tunnel"``: the one check left out, not failed,
+    Registered with ``requires="rocketbook.measurements.tunnel"``: the one check left out, not failed,
     while that module does not exist.  More tunnel rows go here, in the same group."""
-    from rocketbook import asen2012, data, tunnel
+    from rocketbook.reference import asen2012
+    from rocketbook.measurements import data
+    from rocketbook.measurements import tunnel
 
     runs = data.wind_tunnel_runs()
     own = [tunnel.drag_fit(r) for r in runs]

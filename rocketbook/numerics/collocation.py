@@ -1,6 +1,6 @@
 """Spectral collocation for the whole flight's motion over a phase's natural variable.
 
-A phase of the whole flight (``rocketbook.whole``) runs over a variable σ ∈ [-1, 1] that maps
+A phase of the whole flight (``rocketbook.models.whole``) runs over a variable σ ∈ [-1, 1] that maps
 onto its natural variable (the air-column length x, the air's density, the distance up the
 launch tube): the gas state is a known function of it, and so is everything that does not
 depend on the motion.  What does depend on the motion (the speed V and the heading θ, through
@@ -50,7 +50,7 @@ class PaddedRule:
     is the m-node flight to rounding."""
 
     def __init__(self, m: int, n: int):
-        from .integrate import gauss_grid
+        from rocketbook.numerics.integrate import gauss_grid
         if not 2 <= m < n:
             raise ValueError(f"a padded rule needs 2 <= m < n, got m={m}, n={n}")
         base = gauss_grid(m)

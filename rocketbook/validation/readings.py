@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import paper
+from rocketbook import paper
 
 
 def water_values(flight, best_fills) -> dict:
@@ -124,7 +124,7 @@ def gas_values(flight, water_flight, apex_6atm: float, gamma: float = 1.4,
     ratio of initial accelerations); ``apex_6atm``: the apex at 6.0 atm.  The critical ratios
     and the choking threshold come from chapter 4's generated code at ``gamma``, ``p_atm``.
     """
-    from .generated import gas_jet as gj
+    from rocketbook.generated import gas_jet as gj
 
     f = flight
     choked = np.asarray(f.choked, dtype=bool)

@@ -1,7 +1,7 @@
 """The result of a flight: time series of the powered phase, and its key events.
 
 Shared by every model (``WaterRocket``, ``GasRocket``) and by the faithful ports of the paper's
-programs (``rocketbook.basic``), so that a chapter can plot or tabulate any of them the same way.
+programs (``rocketbook.reference.basic``), so that a chapter can plot or tabulate any of them the same way.
 """
 from __future__ import annotations
 
@@ -58,7 +58,7 @@ class Flight:
     free from then on).  Without a ``coast_path`` the coast is the
     paper's, without drag.
 
-    The whole flight (``rocketbook.whole``) adds the series ``downrange`` [m], ``speed``
+    The whole flight (``rocketbook.models.whole``) adds the series ``downrange`` [m], ``speed``
     [m/s] (along the heading), ``heading`` [degrees above the horizontal], ``drag`` [N] and
     ``phase`` (0 tube, 1 water, 2 air pulse); there ``velocity`` is the vertical component
     and ``acceleration`` the rate of change of the speed along the heading.
@@ -182,7 +182,7 @@ class Flight:
 
     def scales(self) -> dict:
         """The scale each burnout and apex value's error is measured against in the accuracy
-        contract (rocketbook.integrate.CONTRACT): times against the longer of burnout and
+        contract (rocketbook.numerics.integrate.CONTRACT): times against the longer of burnout and
         apex time; velocities against the largest speed reached, at least g·t_b; heights
         against the largest height reached, at least g·t_b²/2 (what gravity alone gives over
         the burn, so that a rocket that barely moves is not judged on meaningless digits)."""

@@ -1,6 +1,6 @@
 """The water phase by nested adaptive quadrature over x: a third, independent method.
 
-t, V and X are integrals over x of functions of x (``rocketbook.water``).  Here they are
+t, V and X are integrals over x of functions of x (``rocketbook.models.water``).  Here they are
 evaluated with SciPy's adaptive ``quad`` (QUADPACK), with the right-hand sides written out
 from (2-2′) and (3-1′) again rather than taken from the generated code, and with the
 square-root singularity at the jet-stop point x_e handled by quad's algebraic weight

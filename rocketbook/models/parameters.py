@@ -77,7 +77,7 @@ def check_tolerance(tolerance, default: float | None) -> float | None:
 
 def check_flag(name, value):
     """Return an on/off option as a boolean array: True/False for one rocket, and in a sweep
-    booleans or the numbers 0 and 1 (``rocketbook.sweep`` passes every array as floats).
+    booleans or the numbers 0 and 1 (``rocketbook.models.sweep`` passes every array as floats).
     Anything else (a string, None, 0.5) raises ``ValueError`` naming the option."""
     arr = np.asarray(value)
     if arr.dtype == bool:
@@ -118,5 +118,5 @@ class Model:
         for name, value in validated.items():
             if np.ndim(value) != 0:
                 raise ValueError(f"{name} must be a scalar for a single rocket "
-                                 "(use rocketbook.sweep for arrays)")
+                                 "(use rocketbook.models.sweep for arrays)")
             object.__setattr__(self, name, bool(value) if name in flags else float(value))

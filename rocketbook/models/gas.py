@@ -18,7 +18,7 @@ and height are nested integrals over ρ,
 
     t = ∫ dρ / |F(P(ρ), ρ)|,   V = ∫ a dt,   X = ∫ V dt,
 
-evaluated by the nested Gauss-Legendre quadrature of ``rocketbook.integrate`` on panels.  The
+evaluated by the nested Gauss-Legendre quadrature of ``rocketbook.numerics.integrate`` on panels.  The
 choke point (P = P_A/0.528…) is a boundary between phases, never a step.  Over the choked phase
 the variable is ln ρ (the integrands are sums of powers of ρ), cut into panels of at most
 ``MAX_LOG_SPAN``; over the subsonic one it is w with ρ = ρ_b + w², where ρ_b is the density at
@@ -27,7 +27,7 @@ substitution cancels that square-root singularity exactly, and the speed is comp
 d = ρ - ρ_b = w² in chapter 5's rounding-free form (``exit_velocity_near_burnout``), so the end
 of thrust is reached with every digit and without a NaN.
 
-Accuracy contract: as for the water rocket (``rocketbook.water``; ``integrate.CONTRACT``,
+Accuracy contract: as for the water rocket (``rocketbook.models.water``; ``integrate.CONTRACT``,
 ``DOMAIN``): relative 1e-9 in burnout time, velocity and height and in apex time and height,
 each against its scale, for initial pressures up to 20 bar, any outside pressure down to
 vacuum, mass ratios up to 10⁴, nozzles up to half of V0^(2/3), γ from 1.05 to 1.67, either
@@ -54,11 +54,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import paper
-from .flight import Event, Flight
-from .integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
+from rocketbook import paper
+from rocketbook.models.flight import Event, Flight
+from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
                         levels, method_text, solve)
-from .parameters import (Model, check, check_flag, check_less, check_single_flag,
+from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
 
 MAX_LOG_SPAN = 3.0
@@ -69,7 +69,7 @@ _G = paper.GAS
 
 
 def _generated():
-    from .generated import compressible_bernoulli, gas_flight, gas_jet
+    from rocketbook.generated import compressible_bernoulli, gas_flight, gas_jet
     return compressible_bernoulli, gas_jet, gas_flight
 
 
@@ -350,8 +350,8 @@ def _prepare(p):
 
 
 def _level(q, nodes):
-    """``at_level(level, idx)`` for :func:`rocketbook.integrate.converge` (see
-    :func:`rocketbook.integrate.levels`), with the time spent choked."""
+    """``at_level(level, idx)`` for :func:`rocketbook.numerics.integrate.converge` (see
+    :func:`rocketbook.numerics.integrate.levels`), with the time spent choked."""
     return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes,
                   extra=lambda pw: dict(choke_t=pw.duration(0) + pw.duration(2)))
 

@@ -1,8 +1,8 @@
 """``WaterRocket``: what a student sets, validated once, and the one place that chooses the
 solver.
 
-The paper's model (``rocketbook.water``, §2-3) flies a rocket whose whole-flight options
-are all at their defaults; any option switched on (``rocketbook.whole``, chapters 8-12)
+The paper's model (``rocketbook.models.water``, §2-3) flies a rocket whose whole-flight options
+are all at their defaults; any option switched on (``rocketbook.models.whole``, chapters 8-12)
 sends it to the whole flight.  Both solvers read the same validated fields; neither
 imports this module, and ``whole`` builds on ``water``, never the reverse.
 """
@@ -12,9 +12,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import paper, water, whole
-from .flight import Flight
-from .parameters import Model, check, check_less, check_single_flag
+from rocketbook import paper
+from rocketbook.models import water
+from rocketbook.models import whole
+from rocketbook.models.flight import Flight
+from rocketbook.models.parameters import Model, check, check_less, check_single_flag
 
 _W = paper.WATER
 
@@ -24,7 +26,7 @@ class WaterRocket(Model):
     """A bottle of air and water: the paper's cylinder (Fig. 1); defaults are the paper's
     case (資料1), SI units, 1 atm = 1e5 Pa as in the paper.
 
-    The paper's parameters (``rocketbook.water``):
+    The paper's parameters (``rocketbook.models.water``):
 
     - ``p0`` [Pa]: the air's initial pressure, **absolute** (a pump's gauge reads
       p0 - p_atm; :meth:`from_measurements` converts);
@@ -37,7 +39,7 @@ class WaterRocket(Model):
     - ``T0`` [K]: the air's initial temperature; ``gamma`` [-]: its ratio of heats;
     - ``rho`` [kg/m³]: the water's density; ``g`` [m/s²]: gravity.
 
-    The whole flight's options (``rocketbook.whole``), every one off by default:
+    The whole flight's options (``rocketbook.models.whole``), every one off by default:
 
     - ``air_pulse``: the air vents after the water (chapter 8);
     - ``drag_coefficient`` C_D [-], ``frontal_area`` [m²] (None: ``bottle_area``) and
@@ -86,7 +88,7 @@ class WaterRocket(Model):
                 check_single_flag(name, value)
             elif np.ndim(value) != 0:
                 raise ValueError(f"{name} must be a scalar for a single rocket "
-                                 "(use rocketbook.sweep for arrays)")
+                                 "(use rocketbook.models.sweep for arrays)")
         checked = whole.validate(dict(paper_part, **options))     # raises if bad
         if not whole.is_paper(params):
             whole.prepare(checked)     # what only the derived state can refuse
@@ -105,7 +107,7 @@ class WaterRocket(Model):
         """The rocket from what a student measures: the pump's gauge pressure [Pa] (above
         ``p_atm``), the water poured in and the bottle's volume [mL], the bottle's and the
         nozzle throat's diameters [m]; the bottle as the paper's cylinder
-        (:func:`rocketbook.water.bottle_geometry`).  Other fields as keywords."""
+        (:func:`rocketbook.models.water.bottle_geometry`).  Other fields as keywords."""
         check("gauge_pressure", gauge_pressure, 0, None, unit="Pa")
         check("water_ml", water_ml, 0, None, unit="mL")
         check("bottle_ml", bottle_ml, 0, None, unit="mL")
@@ -118,7 +120,7 @@ class WaterRocket(Model):
     @property
     def whole_flight(self) -> bool:
         """True when any option of the whole flight is on (``fly`` then uses
-        ``rocketbook.whole``); False for the paper's model."""
+        ``rocketbook.models.whole``); False for the paper's model."""
         return not whole.is_paper(self.params())
 
     @property
@@ -131,11 +133,11 @@ class WaterRocket(Model):
         """Solve the flight; the powered phase is sampled at ``samples`` points.
 
         The result carries an error estimate (``Flight.error_estimate``) that met the
-        accuracy contract (``rocketbook.water``), or ``ConvergenceError`` is raised.
+        accuracy contract (``rocketbook.models.water``), or ``ConvergenceError`` is raised.
         ``nodes`` fixes the Gauss-Legendre rule instead (that many nodes per panel, no
         refinement, no estimate), for convergence studies.  ``tolerance`` is the error
         target: by default ``integrate.TOLERANCE`` for the paper's model and
-        ``whole.TOLERANCE`` when any option of the whole flight is on (``rocketbook.whole``
+        ``whole.TOLERANCE`` when any option of the whole flight is on (``rocketbook.models.whole``
         flies the rocket then).
         """
         if samples < 2:

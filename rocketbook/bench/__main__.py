@@ -13,12 +13,12 @@ import sys
 
 import numpy as np
 
-from .bench_timing import best_time, calibrate_rtol
+from rocketbook.bench.timing import best_time, calibrate_rtol
 
 
 def water_cases(report):
     import rocketbook as rb
-    from rocketbook.reference import water_solve_ivp
+    from rocketbook.reference.ivp import water_solve_ivp
 
     rocket = rb.WaterRocket()
     report("water: one fly() of the paper's case", best_time(rocket.fly, number=5), None)
@@ -40,7 +40,7 @@ def water_cases(report):
     report(f"water: same sweep, solve_ivp loop (DOP853, rtol={rtol:g}, error {err:.1e})", loop,
            f"rb.sweep is {loop / sweep:.0f}x faster")
     # what the error estimate and refinement cost: the same sweep on one fixed rule
-    from rocketbook import water
+    from rocketbook.models import water
     params = {**rocket.params(), "fill": fills, "p0": pressures}
     flat = dict(zip(params, (np.ravel(a) for a in np.broadcast_arrays(
         *(np.asarray(v, dtype=float) for v in params.values())))))
@@ -52,9 +52,9 @@ def water_cases(report):
     est = float(np.max(rb.sweep(light, fill=fills, p0=pressures, quantity="error_estimate")))
     report("water: same sweep, dry mass 0.1 g (pole of 1/M beside the end of the water)",
            hard, f"largest error estimate {est:.0e}; {hard / sweep:.1f}x the paper's bottle")
-    if importlib.util.find_spec("rocketbook.basic") is None:
+    if importlib.util.find_spec("rocketbook.reference.basic") is None:
         return
-    from rocketbook import basic
+    from rocketbook.reference import basic
     port = best_time(basic.wrocket, repeat=3)
     report("water: faithful port of WROCKET.BAS, one flight", port,
            f"one fly() is {port / best_time(rocket.fly, number=5):.0f}x faster")
@@ -70,10 +70,10 @@ def main(argv=None):
 
     print(f"rocketbook benchmark (python {sys.version.split()[0]}, numpy {np.__version__})")
     water_cases(report)
-    if importlib.util.find_spec("rocketbook.bench_gas") is not None:   # the gas rocket's cases
-        from rocketbook import bench_gas
+    if importlib.util.find_spec("rocketbook.bench.gas_cases") is not None:   # the gas rocket's cases
+        from rocketbook.bench import gas_cases as bench_gas
         bench_gas.gas_cases(report)
-    from rocketbook import bench_whole                                 # the whole flight
+    from rocketbook.bench import whole_cases as bench_whole                                 # the whole flight
     bench_whole.whole_cases(report)
     return rows
 

@@ -2,7 +2,7 @@
 phases and the forces on a rocket in flight.
 
 Every symbol is written as the equations write it: the label text of a symbol is
-``sympy.latex`` of the symbol in :mod:`rocketbook.symbols`, so a schematic cannot drift from
+``sympy.latex`` of the symbol in :mod:`rocketbook.symbolic.symbols`, so a schematic cannot drift from
 the equations it illustrates.  Each function returns a :class:`Schematic` (the figure and the
 symbols it labels); :func:`svg` turns it into an SVG image for the page, and the tests check
 that each schematic labels every symbol its figure needs.
@@ -17,7 +17,7 @@ import numpy as np
 import sympy as sp
 from matplotlib import patches
 
-from . import symbols as sym
+from rocketbook.symbolic import symbols as sym
 
 WATER = "#9ecae1"
 AIR = "#f7f7f7"
