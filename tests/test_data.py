@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from rocketbook.measurements.data import LBF, PSI, SAMPLE_RATE, DATA_DIR, load_static_test, static_tests
+from rocketbook.measurements.data import (LBF, PSI, SAMPLE_RATE, DATA_DIR, load_static_test,
+                                          static_tests)
 
 
 def test_six_tests_with_their_headers():

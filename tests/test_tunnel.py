@@ -4,7 +4,8 @@ import pytest
 from scipy import stats
 
 from rocketbook.measurements import tunnel
-from rocketbook.measurements.data import TUNNEL_REFERENCE_AREA, TUNNEL_STEP, TunnelRun, wind_tunnel_runs
+from rocketbook.measurements.data import (TUNNEL_REFERENCE_AREA, TUNNEL_STEP, TunnelRun,
+                                          wind_tunnel_runs)
 
 
 @pytest.fixture(scope="module")

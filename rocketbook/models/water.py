@@ -51,8 +51,8 @@ from __future__ import annotations
 import numpy as np
 
 from rocketbook.models.flight import Event, Flight
-from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes, gauss_grid,
-                        levels, method_text, solve)
+from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes,
+                                           gauss_grid, levels, method_text, solve)
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 

@@ -50,13 +50,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from rocketbook.numerics.collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate, first_root,
-                          first_rule, interpolate, nodes, picard, quadrature, subgrid)
-from rocketbook.numerics.integrate import ConvergenceError, first_crossing, gauss_grid, graded_edges, refine
+from rocketbook.numerics.collocation import (PICARD_TOL, PaddedRule, PairedRule, accumulate,
+                                             first_root, first_rule, interpolate, nodes, picard,
+                                             quadrature, subgrid)
+from rocketbook.numerics.integrate import (ConvergenceError, first_crossing, gauss_grid,
+                                           graded_edges, refine)
 from rocketbook import paper
 from rocketbook.models.flight import Event, Flight
 from rocketbook.models.parameters import check, check_flag, check_tolerance
-from rocketbook.models.water import PAPER, describe_rows, singular_distances, validate as validate_paper
+from rocketbook.models.water import (PAPER, describe_rows, singular_distances,
+                                     validate as validate_paper)
 
 OPTIONS = {
     "air_pulse": False,
