@@ -131,8 +131,26 @@ def test_every_import_goes_to_its_own_layer_or_an_earlier_one():
 
 def test_whole_builds_on_water_never_the_reverse():
     graph, _ = _graph()
-    assert "rocketbook.models.water" in graph["rocketbook.models.whole"]
-    assert "rocketbook.models.whole" not in graph["rocketbook.models.water"]
+    whole = [m for m in graph if m.startswith("rocketbook.models.whole")]
+    assert len(whole) >= 7, whole
+    assert any("rocketbook.models.water" in graph[m] for m in whole)
+    assert not any(m.startswith("rocketbook.models.whole")
+                   for m in graph["rocketbook.models.water"])
+
+
+def test_the_whole_flights_modules_import_only_the_ones_before_them():
+    """models/whole/ in the order of its package docstring: each module imports only the
+    modules listed above it (the phases know nothing of the solver that runs them)."""
+    doc = rb.models.whole.__doc__
+    order = re.findall(r"^- ``(\w+)``", doc, re.M)
+    assert order[:2] == ["options", "state"] and order[-1] == "sampling", order
+    graph, _ = _graph()
+    for i, name in enumerate(order):
+        inside = {e.rsplit(".", 1)[1] for e in graph[f"rocketbook.models.whole.{name}"]
+                  if e.startswith("rocketbook.models.whole.")}
+        assert inside <= set(order[:i]), (name, inside - set(order[:i]))
+    found = {m.rsplit(".", 1)[1] for m in graph if m.startswith("rocketbook.models.whole.")}
+    assert found == set(order), found
 
 
 def test_no_module_imports_another_modules_private_names():

@@ -11,6 +11,7 @@ import pytest
 import rocketbook as rb
 from rocketbook.numerics import collocation
 from rocketbook.models import whole
+from rocketbook.models.whole import sampling, solver, state
 from rocketbook.numerics.integrate import gauss_grid
 
 ROCKETS = [
@@ -25,14 +26,14 @@ ROCKETS = [
 
 
 def batch(options):
-    singles = [whole._single(rb.WaterRocket(**o)) for o in options]
+    singles = [sampling.single(rb.WaterRocket(**o)) for o in options]
     return whole.prepare({k: np.concatenate([s[k] for s in singles]) for k in singles[0]})
 
 
 def assert_same_flights(a, b, q, rel):
     """Every reported event of two results for the batch q, each against its scale (as the
     error estimate judges them); NaN where both are."""
-    scales = whole._scales(a, q)
+    scales = solver.scales(a, q)
     for k in whole.REPORTED:
         x, y = a[k], b[k]
         assert np.array_equal(np.isnan(x), np.isnan(y)), k
@@ -42,8 +43,8 @@ def assert_same_flights(a, b, q, rel):
 
 def test_a_padded_rule_flies_as_its_gauss_rule():
     q = batch(ROCKETS)
-    padded = whole._fly(q, 0, collocation.PaddedRule(8, 10), None)
-    plain = whole._fly(q, 0, gauss_grid(8), None)
+    padded = solver.fly_batch(q, 0, collocation.PaddedRule(8, 10), None)
+    plain = solver.fly_batch(q, 0, gauss_grid(8), None)
     assert_same_flights(padded, plain, q, rel=1e-11)
 
 
@@ -51,13 +52,13 @@ def test_each_half_of_a_paired_batch_is_its_rule_alone():
     q = batch(ROCKETS)
     n = len(ROCKETS)
     fine, coarse = gauss_grid(10), collocation.PaddedRule(8, 10)
-    both = whole._rows(q, np.tile(np.arange(n), 2))
-    pair = whole._fly(both, 0, collocation.PairedRule(fine, coarse, n), None)
-    first, second = whole._split_rules(pair, n)
-    assert_same_flights(first, whole._fly(q, 0, fine, None), q, rel=1e-11)
-    assert_same_flights(second, whole._fly(q, 0, coarse, None), q, rel=1e-11)
+    both = state.batch_rows(q, np.tile(np.arange(n), 2))
+    pair = solver.fly_batch(both, 0, collocation.PairedRule(fine, coarse, n), None)
+    first, second = solver.split_rules(pair, n)
+    assert_same_flights(first, solver.fly_batch(q, 0, fine, None), q, rel=1e-11)
+    assert_same_flights(second, solver.fly_batch(q, 0, coarse, None), q, rel=1e-11)
     # the two rules differ: the error estimate compares something
-    assert np.max(whole._estimate(first, second, q)) > 0
+    assert np.max(solver.estimate(first, second, q)) > 0
 
 
 def test_a_padded_rule_adds_nothing_to_the_interpolant():

@@ -12,6 +12,7 @@ import pytest
 import rocketbook as rb
 from rocketbook.reference import asen2012
 from rocketbook.models import whole
+from rocketbook.models.whole.sampling import single
 from rocketbook.reference.ivp import whole_flight_solve_ivp
 
 PAPER_FIELDS = ("p0", "fill", "p_atm", "bottle_area", "length", "nozzle_area", "dry_mass",
@@ -116,7 +117,7 @@ def test_launch_tube_exit_speed_is_the_adiabatic_work():
     from rocketbook.generated import real_jet
     r = rb.WaterRocket(p0=4e5, fill=0.3, launch_tube_length=0.1, launch_tube_area=1.2e-4)
     ref = whole_flight_solve_ivp(r, rtol=1e-13)
-    q = whole.prepare(whole._single(r))
+    q = whole.prepare(single(r))
     M = float(q["dry_mass"][0] + r.rho * r.bottle_area * r.length * r.fill)
     W = real_jet.tube_work(1.2e-4, 0.1, r.p0, r.p_atm, r.bottle_area, r.gamma, r.x0)
     speed = math.sqrt(2 * (W - M * r.g * 0.1) / M)

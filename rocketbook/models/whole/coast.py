@@ -1,0 +1,300 @@
+"""The coast: drag and gravity only.  Vertical coasts in closed form (chapter 9: the rise,
+and the fall, also from a downward speed at burnout); slanted ones by quadrature over the
+heading with chapter 9's hodograph, the landing by Newton's method; a descent that turns
+vertical before it lands by collocation in time."""
+from __future__ import annotations
+
+import numpy as np
+
+from rocketbook.generated import drag as dr
+from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, X_
+from rocketbook.numerics.collocation import (PICARD_TOL, accumulate, first_root, interpolate,
+                                             nodes, picard, quadrature)
+from rocketbook.numerics.integrate import ConvergenceError, gauss_grid, graded_edges, refine
+
+COAST_PANELS = 8
+
+
+def coast_mass(r):
+    """The mass that coasts: the bottle, what air (and, if the jet stopped, water) is left."""
+    pulse_air = np.where(r["air_mass"], r["rho_b"] * r["V_b"], 0.0)
+    water_left = r["rho"] * r["bottle_area"] * (r["length"] - r["x_end"])
+    return np.where(r["pulse"], r["dry_mass"] + pulse_air, r["dry_total"] + water_left)
+
+
+def terminal_speed(r, m):
+    """The coasting rockets' terminal speed (chapter 9) and where the drag matters: rows
+    without drag, or with a drag too weak to square, get 1e100, for which every closed form
+    of the coast is the drag-free one to rounding."""
+    drag = r["k"] > 0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        vt = dr.terminal_speed(r["frontal_area"], np.where(drag, r["drag_coefficient"], 1.0),
+                               m, r["g"], np.where(drag, r["air_density"], 1.0))
+    drag &= vt < 1e100
+    return drag, np.where(drag, vt, 1e100)
+
+
+def vertical_coast(r, yb, m):
+    """Closed forms of chapter 9: apex and landing of a vertical coast from an upward speed."""
+    g = r["g"]
+    Vb, hb = yb[:, V_], yb[:, H_]
+    drag, vts = terminal_speed(r, m)
+    t_up = np.where(drag, dr.time_to_apex(Vb, g, vts), Vb / g)
+    rise = np.where(drag, dr.rise_height(Vb, g, vts), Vb**2 / (2 * g))
+    H = hb + rise
+    Hs = np.maximum(H, 0.0)
+    t_down = np.where(drag, dr.fall_time(Hs, g, vts), np.sqrt(2 * Hs / g))
+    w = np.where(drag, dr.impact_speed(Hs, g, vts), np.sqrt(2 * g * Hs))
+    # the work of the drag on the way up and down, from the energy balance of chapter 9
+    work = 0.5 * m * Vb**2 + m * g * hb - 0.5 * m * w**2
+    return t_up, H, t_down, w, work
+
+
+def vertical_fall(r, yb, m):
+    """Closed forms of chapter 9 for vertical coasts that start falling (the apex came in
+    the thrust): the fall from rest joined at the time t_0 at which it reaches the burnout's
+    downward speed w_b.  Returns the time to the ground, the impact speed, the drag's work
+    and which rows these hold for (a fall from below the launch height, or at or above the
+    terminal speed, is left to the coast in time)."""
+    g = r["g"]
+    wb, hb = -yb[:, V_], yb[:, H_]
+    drag, vts = terminal_speed(r, m)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t0 = np.where(drag, dr.fall_start_time(g, vts, wb), wb / g)
+        H0 = np.where(drag, dr.fallen_distance(g, t0, vts), wb**2 / (2 * g))
+        Hs = hb + H0
+        t_down = np.where(drag, dr.fall_time(Hs, g, vts), np.sqrt(2 * Hs / g)) - t0
+        w = np.where(drag, dr.impact_speed(Hs, g, vts), np.sqrt(2 * g * Hs))
+    # the drag's work from the energy balance of chapter 9, as in vertical_coast
+    work = 0.5 * m * wb**2 + m * g * hb - 0.5 * m * w**2
+    ok = (hb > 0) & (wb >= 0) & (~drag | (wb < vts)) & np.isfinite(t_down) & np.isfinite(w)
+    return t_down, w, work, ok
+
+
+def fly_coast(r, yb, m, level, grid, describe):
+    """A coast by collocation in time, velocity components (vx, vz) as the unknowns
+    (regular through a near-vertical apex, where the heading turns fast); spans of the
+    drag-free flight time until every rocket is back below its launch height."""
+    rows = len(m)
+    g, k = r["g"], r["k"]
+    sin = np.where(r["vertical"], 1.0, np.sin(yb[:, TH]))
+    cos = np.where(r["vertical"], 0.0, np.cos(yb[:, TH]))
+    vx, vz = yb[:, V_] * cos, yb[:, V_] * sin
+    cart0 = np.stack([yb[:, T_], vx, vz, yb[:, X_], yb[:, H_], yb[:, WD]], axis=1)
+    span = 1.25 * (np.maximum(vz, 0) + np.sqrt(vz**2 + 2 * g * np.maximum(yb[:, H_], 0))) / g
+    span = np.maximum(span, np.sqrt(2 * np.maximum(np.abs(yb[:, H_]), 1e-3) / g))
+    segs, start = [], cart0
+    landed = np.zeros(rows, bool)
+    # panels short against the drag's own time scale m/(k V), so that the fixed point
+    # settles on each (a light bottle with a large frontal area slows within metres)
+    # (2kV/M is the drag's rate of change with speed; V is at most the burnout speed going
+    # up and below the terminal speed coming down)
+    speed0 = np.maximum(np.hypot(vx, vz), terminal_speed(r, m)[1])
+    speed0 = np.minimum(speed0, np.hypot(vx, vz) + g * span)
+    stiff = float(np.max(2 * k * speed0 / m * span, initial=0.0))
+    pieces = int(min(max(COAST_PANELS, np.ceil(stiff)), 4096))
+    for _ in range(40):
+        edges = refine(graded_edges(np.full(rows, np.inf), np.full(rows, np.inf),
+                                    pieces=pieces), level)
+        sig, half = nodes(edges, grid)
+        dt = (span / 2)[:, None, None]
+        g3, k3, m3 = g[:, None, None], k[:, None, None], m[:, None, None]
+
+        def derivative(Y, p):
+            ux, uz = Y[..., 0], Y[..., 1]
+            sp = np.hypot(ux, uz)
+            return np.stack([-k3 / m3 * sp * ux * dt, (-g3 - k3 / m3 * sp * uz) * dt], -1)
+
+        floor = np.maximum(np.abs(start[:, 1:3]), (g * span)[:, None])
+        Y, _, end = picard(derivative, start[:, 1:3], half, grid, floor, describe,
+                           tol=r.get("picard_tol"))
+        ux, uz = Y[..., 0], Y[..., 1]
+        sp = np.hypot(ux, uz)
+        passive = np.stack([np.ones_like(ux) * dt, ux * dt, uz * dt, k3 * sp**3 * dt], -1)
+        Pn, _, pend = accumulate(passive, start[:, [0, 3, 4, 5]], half, grid)
+        state = np.concatenate([Pn[..., :1], Y, Pn[..., 1:]], axis=-1)
+        stop = np.concatenate([pend[:, :1], end, pend[:, 1:]], axis=1)
+        segs.append(dict(edges=edges, Y=state, start=start, end=stop, grid=grid))
+        landed |= ((stop[:, 4] < 0) & (stop[:, 2] < 0)) | ~np.isfinite(stop[:, 4])
+        if landed.all():
+            break
+        start = np.where(landed[:, None], stop, stop)
+    else:
+        raise ConvergenceError("the coast did not come back to the ground")
+    return segs
+
+
+def heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
+    """Time, downrange, height and drag work gained over headings from ``hi`` down to
+    ``lo`` (rows,) of slanted coasts that left burnout in state ``yb``: the hodograph
+    u(θ) of chapter 9 in closed form, and
+
+        dt = u dθ'/(g cos²θ),  dX = u dt,  dh = u tanθ dt,  dW = k (u/cosθ)³ dt
+
+    (θ' = -θ, as the heading only falls), by Gauss-Legendre quadrature on panels graded
+    towards θ = ±90°, where the integrands have their singular points; ``u0`` is the
+    horizontal speed at burnout, ``vt`` the terminal speed (``terminal_speed``)."""
+    g, k = r["g"], r["k"]
+    span = hi - lo
+    th_b = yb[:, TH]
+    # u has a branch point above the burnout heading, where 1/u² of the hodograph would
+    # reach 0: F(θ*) = F(θ_b) + v_t²/(2u0²), some v_t²/(2 u0² sec³θ_b) beyond θ_b when the
+    # drag is strong (F' = sec³ grows, so that is an upper bound: halved to be safe)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        branch = 0.5 * vt**2 * np.cos(th_b)**3 / (2 * u0**2) + (th_b - hi)
+        near = np.minimum(np.pi / 2 - hi, branch)
+        left = np.where(span > 0, (lo + np.pi / 2) / span, np.inf)
+        right = np.where(span > 0, near / span, np.inf)
+    edges = refine(graded_edges(left, right, pieces=2), level)     # (a NaN: no grading)
+    sig, half = nodes(edges, grid)
+    theta = lo[:, None, None] + (span / 2)[:, None, None] * (sig + 1)
+    u = dr.horizontal_speed(g[:, None, None], theta, yb[:, TH][:, None, None],
+                            u0[:, None, None], vt[:, None, None])
+    c = np.cos(theta)
+    dt = u / (g[:, None, None] * c**2) * (span / 2)[:, None, None]
+    G = np.stack([dt, u * dt, u * np.tan(theta) * dt,
+                  k[:, None, None] * (u / c)**3 * dt], axis=-1)
+    w = quadrature(G, half, grid)
+    return w                                  # (rows, 4): Δt, ΔX, Δh (>0 up), ΔW
+
+
+GUESS_NODES = 12
+
+
+def landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max, iterations=6):
+    """A better first guess of the landing's z = tan²θ than the parabola's (``z``): a few
+    Newton steps as in ``slanted_coast``, with the descent's height from one panel of
+    ``GUESS_NODES`` Gauss-Legendre nodes over ψ = asinh(tanθ) = ln(secθ + tanθ).  In ψ the
+    hodograph's F(θ) = secθ tanθ + ln(secθ + tanθ) is sinh ψ cosh ψ + ψ, an entire
+    function, and dh/dψ = -(u²/g) sinh ψ cosh ψ tends to a constant as the fall turns
+    vertical, so one panel does where θ needs panels graded towards -90°."""
+    rule = gauss_grid(GUESS_NODES)
+    x = np.append(rule.nodes, -1.0)                # and the lower end, for the slope
+    w = np.append(rule.weights, 0.0)
+    g = r["g"]
+    psi_top = np.arcsinh(np.tan(top))
+    for _ in range(iterations):
+        psi = -np.arcsinh(np.sqrt(z))
+        half = (psi_top - psi) / 2
+        pn = psi[:, None] + half[:, None] * (x + 1)
+        u = dr.horizontal_speed(g[:, None], np.arctan(np.sinh(pn)), th_b[:, None],
+                                u0[:, None], vt[:, None])
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            dh = (u**2 * np.sinh(pn) * np.cosh(pn) / g[:, None]) @ w * half
+            z = z + 2 * g * (h_top + dh) / u[:, -1]**2
+        z = np.clip(np.nan_to_num(z, nan=z_max), z_min, z_max)
+    return z
+
+
+def slanted_coast(r, yb, m, level, grid, iterations=60):
+    """Apex and landing (rows, 8) of slanted coasts: the heading θ falls monotonically
+    (V θ' = -g cos θ), so it is the coast's natural variable; the apex is θ = 0, the
+    landing the heading where the height is back at 0, found by Newton's method on h as a
+    function of z = tan²θ, in which it is nearly a straight line (see below)."""
+    rows = len(m)
+    g = r["g"]
+    th_b = yb[:, TH]
+    zero = np.zeros(rows)
+
+    rising = th_b > 0
+    # (an empty span for a coast that starts falling: above θ_b the hodograph is no path)
+    u0 = yb[:, V_] * np.cos(th_b)
+    _, vt = terminal_speed(r, m)
+    up = heading_quadrature(r, yb, u0, vt, np.where(rising, zero, th_b), th_b, level, grid)
+    apex = np.full((rows, K_STATE), np.nan)
+    apex[:, T_] = yb[:, T_] + np.where(rising, up[:, 0], 0.0)
+    apex[:, X_] = yb[:, X_] + np.where(rising, up[:, 1], 0.0)
+    apex[:, H_] = yb[:, H_] + np.where(rising, up[:, 2], 0.0)
+    apex[:, WD] = yb[:, WD] + np.where(rising, up[:, 3], 0.0)
+    apex[:, TH] = 0.0
+    apex[:, V_] = dr.horizontal_speed(g, np.where(rising, zero, th_b), th_b, u0, vt)
+    apex[:, S_] = np.nan
+    # the descent: from the top of the coast (the apex, or burnout if already falling)
+    top = np.minimum(th_b, 0.0)
+    h_top = np.where(rising, apex[:, H_], yb[:, H_])
+    lands = h_top > 0
+    base = np.where(rising[:, None], apex[:, [T_, X_, H_, WD]], yb[:, [T_, X_, H_, WD]])
+    # In z = tan²θ the descent's height has dh/dz = -u²/(2g): a straight line without drag
+    # (u constant: the parabola), and convex with it (u only falls), so Newton's method is
+    # exact in one step without drag and otherwise approaches the landing from above ground
+    # without overshooting.  The first guess is the parabola's landing; a bracket
+    # [z_lo, z_hi] (h >= 0 at z_lo, h < 0 at z_hi) guards the steps against rounding.
+    # (z stays below that of 1e-7 rad from the vertical, where the hodograph's
+    # log(sec + tan) fails: a descent still above ground there is left to the coast in time.)
+    z_top = np.tan(top)**2
+    z_max = np.tan(np.pi / 2 - 1e-7)**2
+    vz_top = np.where(rising, 0.0, yb[:, V_] * np.sin(th_b))
+    u_top = np.where(rising, apex[:, V_], u0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = (vz_top**2 + 2 * g * np.maximum(h_top, 0)) / u_top**2
+    z_min = z_top * (1 + 1e-12) + 1e-24
+    z = np.where(lands, np.clip(np.nan_to_num(z, nan=z_max), z_min, z_max), z_top)
+    z = np.where(lands, landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max), z_top)
+    z_lo, z_hi = z_top.copy(), np.full(rows, np.inf)
+    tol = r.get("picard_tol") or PICARD_TOL     # the fixed points' tolerance (see solve)
+    done = ~lands
+    for _ in range(iterations):
+        th = -np.arctan(np.sqrt(z))
+        dq = heading_quadrature(r, yb, u0, vt, th, top, level, grid)
+        h = h_top + dq[:, 2]
+        z_lo = np.where(h >= 0, np.maximum(z_lo, z), z_lo)
+        z_hi = np.where(h < 0, np.minimum(z_hi, z), z_hi)
+        u = dr.horizontal_speed(g, th, th_b, u0, vt)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            step = 2 * g * h / u**2
+        done = done | ~np.isfinite(step) | (np.abs(step) <= tol * z) | (
+            (z >= z_max) & (h > 0))
+        if done.all():
+            break
+        new = z + step
+        inside = (new > z_lo) & (new < z_hi)
+        bisect = np.where(np.isfinite(z_hi), 0.5 * (z_lo + z_hi), 4 * (1 + z))
+        z = np.where(done, z, np.minimum(np.where(inside, new, bisect), z_max))
+    land = np.full((rows, K_STATE), np.nan)
+    land[:, T_] = base[:, 0] + dq[:, 0]
+    land[:, X_] = base[:, 1] + dq[:, 1]
+    land[:, H_] = base[:, 2] + dq[:, 2]
+    land[:, WD] = base[:, 3] + dq[:, 3]
+    land[:, TH] = th
+    land[:, V_] = u / np.cos(th)
+    land[~lands] = np.nan
+    # not found: no finite height or speed, still above ground 1e-7 rad from the vertical,
+    # or no convergence within the iterations
+    found = ~lands | (done & np.isfinite(step) & ~((z >= z_max) & (h > 0)))
+    land[~found] = np.nan
+    return apex, land, found
+
+
+def coast_events(segs, apex_needed):
+    """Apex (vz falls through 0) and landing (h falls through 0 after the apex) in the
+    coast segments: (rows, 6) states in the coast's layout (t, vx, vz, X, h, W_D)."""
+    rows = segs[0]["start"].shape[0]
+    apex = np.full((rows, 6), np.nan)
+    land = np.full((rows, 6), np.nan)
+    for seg in segs:
+        for comp, out, cond in ((2, apex, apex_needed), (4, land, None)):
+            todo = np.isnan(out[:, 0])
+            if cond is not None:
+                todo &= cond
+            if comp == 4:
+                todo &= ~apex_needed | ~np.isnan(apex[:, 0])
+            if not todo.any():
+                continue
+            sig = first_root(seg["Y"][..., comp], seg["start"][:, comp], seg["end"][:, comp],
+                             seg["edges"], seg["grid"], np.zeros(rows), rising=False)
+            if comp == 4:
+                # a landing must come after the apex found in this very segment
+                sig = np.where(np.isfinite(sig) & (~apex_needed | (
+                    state_at(seg, sig)[:, 0] >= np.nan_to_num(apex[:, 0], nan=-np.inf))), sig,
+                    np.nan)
+            hit = todo & np.isfinite(sig)
+            if hit.any():
+                out[hit] = state_at(seg, np.where(hit, sig, -1.0))[hit]
+    return apex, land
+
+
+def state_at(seg, sig):
+    s = np.where(np.isfinite(sig), sig, -1.0)
+    return interpolate(seg["Y"], seg["edges"], s, seg["grid"])
+
+

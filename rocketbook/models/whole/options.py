@@ -1,0 +1,152 @@
+"""The whole flight's options, their validation, and each rocket's state at the start of
+the water phase (``prepare``): the part of the whole flight that knows no numerics."""
+from __future__ import annotations
+
+import numpy as np
+
+from rocketbook import paper
+from rocketbook.generated import air_pulse as ap, gas_jet as gj, real_jet as rj, water_jet as wj
+from rocketbook.models.parameters import check, check_flag
+
+OPTIONS = {
+    "air_pulse": False,
+    "drag_coefficient": 0.0,
+    "frontal_area": None,
+    "air_density": None,
+    "velocity_coefficient": 1.0,
+    "inertial_head": False,
+    "air_mass": False,
+    "launch_angle": 90.0,
+    "rail_length": 0.0,
+    "launch_tube_length": 0.0,
+    "launch_tube_area": None,
+}
+"""The whole flight's options on ``WaterRocket`` and their defaults (the paper's model)."""
+
+FLAGS = ("air_pulse", "inertial_head", "air_mass")
+OPTIONAL = ("frontal_area", "air_density", "launch_tube_area")   # None: derived defaults
+
+
+def is_paper(p: dict) -> bool:
+    """True when every option of the batch ``p`` is at its default (the paper's model)."""
+    for name, default in OPTIONS.items():
+        value = p.get(name, default)
+        if default is None:
+            if value is not None:
+                return False
+        elif np.any(np.asarray(value, dtype=float) != float(default)):
+            return False
+    return True
+
+
+def validate(p: dict) -> dict:
+    """Check the options (arrays, the paper's parameters already validated): ValueError
+    naming the option; resolves the None defaults.  Returns a new dict."""
+    q = dict(p)
+    for name in FLAGS:
+        q[name] = check_flag(name, p.get(name, OPTIONS[name]))
+    q["molar_mass"] = check("molar_mass", p.get("molar_mass", paper.GAS["molar_mass"]), 0, None, unit="kg/mol")
+    q["R"] = check("R", p.get("R", paper.GAS["R"]), 0, None, unit="J/(mol K)")
+    q["drag_coefficient"] = check("drag_coefficient", p.get("drag_coefficient", 0.0), 0, None,
+                                  low_open=False)
+    fa = p.get("frontal_area")
+    q["frontal_area"] = (np.asarray(p["bottle_area"], dtype=float) if fa is None
+                         else check("frontal_area", fa, 0, None, unit="m^2"))
+    ad = p.get("air_density")
+    q["air_density"] = (p["p_atm"] * q["molar_mass"] / (q["R"] * p["T0"]) if ad is None
+                        else check("air_density", ad, 0, None, low_open=False, unit="kg/m^3"))
+    q["velocity_coefficient"] = check("velocity_coefficient", p.get("velocity_coefficient", 1.0),
+                                      0, 1, high_open=False)
+    q["launch_angle"] = check("launch_angle", p.get("launch_angle", 90.0), 0, 90,
+                              high_open=False, unit="degrees")
+    q["rail_length"] = check("rail_length", p.get("rail_length", 0.0), 0, None, low_open=False,
+                             unit="m")
+    q["launch_tube_length"] = check("launch_tube_length", p.get("launch_tube_length", 0.0),
+                                    0, None, low_open=False, unit="m")
+    ta = p.get("launch_tube_area")
+    q["launch_tube_area"] = (np.asarray(p["nozzle_area"], dtype=float) if ta is None
+                             else check("launch_tube_area", ta, 0, None, unit="m^2"))
+    b = np.broadcast_arrays(*[np.asarray(v, dtype=float) for v in q.values()])
+    q = dict(zip(q, b))
+    for name in FLAGS:
+        q[name] = q[name] == 1
+    L, S1, S, fill = q["length"], q["bottle_area"], q["nozzle_area"], q["fill"]
+    x0 = L * (1 - fill)
+    tube = q["launch_tube_length"] > 0
+
+    def bad(mask, message):
+        if np.any(mask):
+            i = np.flatnonzero(mask)[0]
+            raise ValueError(message.format(**{k: float(v.flat[i]) for k, v in q.items()},
+                                            x0=float(x0.flat[i])))
+
+    bad(tube & (q["launch_tube_length"] >= L),
+        "launch_tube_length must be < length ({length:g} m), got {launch_tube_length:g}")
+    bad(tube & (q["launch_tube_area"] >= S1),
+        "launch_tube_area must be < bottle_area ({bottle_area:g} m^2), got "
+        "{launch_tube_area:g}")
+    bad(tube & (q["launch_tube_area"] * q["launch_tube_length"] >= S1 * x0),
+        "launch_tube_length·launch_tube_area must be below the air volume "
+        "bottle_area·length·(1 - fill) = {x0:g}·bottle_area, got launch_tube_length="
+        "{launch_tube_length:g}, launch_tube_area={launch_tube_area:g}")
+    bad((q["launch_angle"] < 90) & (np.maximum(q["rail_length"], q["launch_tube_length"]) <= 0),
+        "launch_angle below 90 needs rail_length > 0 (or a launch tube): a rocket turned by "
+        "gravity from rest has no defined heading; got launch_angle={launch_angle:g}, "
+        "rail_length=0")
+    bad(q["air_pulse"] & (q["p_atm"] <= 0),
+        "air_pulse needs p_atm > 0: into vacuum the air never stops venting")
+    bad(q["inertial_head"] & (S >= S1 / 2),
+        "inertial_head needs nozzle_area < bottle_area/2, got nozzle_area={nozzle_area:g}, "
+        "bottle_area={bottle_area:g}")
+    q["x0"] = x0
+    return q
+
+
+# --- the rocket's state at the start of the water phase ---------------------------------------
+
+def prepare(q: dict) -> dict:
+    """Derived per-rocket quantities: the tube, the water phase's start and end, the pulse."""
+    q = dict(q)
+    P0, PA, gam, L, S1, S = (q[k] for k in ("p0", "p_atm", "gamma", "length", "bottle_area",
+                                            "nozzle_area"))
+    x0, At, Lt = q["x0"], q["launch_tube_area"], q["launch_tube_length"]
+    tube = Lt > 0
+    Lt_safe = np.where(tube, Lt, 0.0)      # no tube: the formulas give p0 and T0
+    q["tube"] = tube
+    q["P_w0"] = np.where(tube, rj.tube_exit_pressure(At, Lt_safe, P0, S1, gam, x0), P0)
+    q["T_w0"] = np.where(tube, rj.tube_exit_temperature(At, Lt_safe, S1, q["T0"], gam, x0),
+                         q["T0"])
+    air_volume = np.where(tube, S1 * x0 - At * Lt, S1 * x0)
+    q["m_air"] = np.where(q["air_mass"], rj.air_mass(P0, q["R"], q["T0"], air_volume,
+                                                     q["molar_mass"]), 0.0)
+    q["k"] = 0.5 * q["air_density"] * q["drag_coefficient"] * q["frontal_area"]
+    q["theta0"] = np.deg2rad(q["launch_angle"])
+    q["vertical"] = q["launch_angle"] == 90
+    q["sin0"] = np.where(q["vertical"], 1.0, np.sin(q["theta0"]))
+    q["rail"] = np.where(q["vertical"], np.inf,
+                         np.maximum(q["rail_length"], q["launch_tube_length"]))
+    vacuum = PA == 0
+    with np.errstate(divide="ignore"):
+        x_e = np.where(vacuum, np.inf, wj.jet_stop_position(q["P_w0"], np.where(vacuum, 1, PA),
+                                                            gam, x0))
+    q["x_e"] = x_e
+    q["x_end"] = np.minimum(x_e, L)
+    q["jet_stops"] = x_e < L
+    bad = q["inertial_head"] & q["jet_stops"]
+    if bad.any():
+        raise ValueError("inertial_head needs the water to run out before the air is back at "
+                         "p_atm (x_e > length); here the jet stops with water on board")
+    q["use_w"] = np.isfinite(x_e) & (x_e < L + 2 * (L - x0))
+    q["pulse"] = q["air_pulse"] & ~q["jet_stops"]
+    q["dry_total"] = q["dry_mass"] + q["m_air"]          # the mass without the water
+    # the air pulse: the bottle's air when the water is gone, its choke and end densities
+    V_b = S1 * L
+    q["V_b"] = V_b
+    q["P_1"] = ap.pulse_start_pressure(L, q["P_w0"], gam, x0)
+    q["T_1"] = ap.pulse_start_temperature(L, q["T_w0"], gam, x0)
+    q["rho_1"] = ap.pulse_start_density(L, q["P_w0"], q["R"], q["T_w0"], q["molar_mass"], x0)
+    PA_safe = np.where(vacuum, 1.0, PA)
+    P_ch = gj.choking_pressure(PA_safe, gam)
+    q["rho_c"] = q["rho_1"] * np.minimum(P_ch / q["P_1"], 1.0)**(1 / gam)
+    q["rho_b"] = q["rho_1"] * np.minimum(PA_safe / q["P_1"], 1.0)**(1 / gam)
+    return q
