@@ -12,7 +12,7 @@ import rocketbook as rb
 from rocketbook.numerics import collocation
 from rocketbook.models import whole
 from rocketbook.models.whole import sampling, solver, state
-from rocketbook.numerics.integrate import gauss_grid
+from rocketbook.numerics.gauss import gauss_grid
 
 ROCKETS = [
     dict(p0=4e5, fill=1 / 3, drag_coefficient=0.5, air_pulse=True, air_mass=True),

@@ -56,8 +56,9 @@ import numpy as np
 
 from rocketbook import paper
 from rocketbook.models.flight import Event, Flight
-from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes,
-                                           gauss_grid, levels, method_text, solve)
+from rocketbook.numerics.gauss import first_crossing, gauss_grid
+from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
+from rocketbook.numerics.separable import Phase, Powered
 from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
 

@@ -51,8 +51,9 @@ from __future__ import annotations
 import numpy as np
 
 from rocketbook.models.flight import Event, Flight
-from rocketbook.numerics.integrate import (NODES, Phase, Powered, first_crossing, flight_notes,
-                                           gauss_grid, levels, method_text, solve)
+from rocketbook.numerics.gauss import first_crossing, gauss_grid
+from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
+from rocketbook.numerics.separable import Phase, Powered
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 

@@ -50,7 +50,7 @@ class PaddedRule:
     is the m-node flight to rounding."""
 
     def __init__(self, m: int, n: int):
-        from rocketbook.numerics.integrate import gauss_grid
+        from rocketbook.numerics.gauss import gauss_grid
         if not 2 <= m < n:
             raise ValueError(f"a padded rule needs 2 <= m < n, got m={m}, n={n}")
         base = gauss_grid(m)

@@ -10,7 +10,9 @@ from rocketbook.generated import drag as dr
 from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, X_
 from rocketbook.numerics.collocation import (PICARD_TOL, accumulate, first_root, interpolate,
                                              nodes, picard, quadrature)
-from rocketbook.numerics.integrate import ConvergenceError, gauss_grid, graded_edges, refine
+from rocketbook.numerics.gauss import gauss_grid
+from rocketbook.numerics.integrate import ConvergenceError
+from rocketbook.numerics.panels import graded_edges, refine
 
 COAST_PANELS = 8
 

@@ -9,7 +9,7 @@ import numpy as np
 
 from rocketbook.generated import air_pulse as ap, gas_jet as gj, real_jet as rj, water_jet as wj
 from rocketbook.models.water import singular_distances
-from rocketbook.numerics.integrate import graded_edges, refine
+from rocketbook.numerics.panels import graded_edges, refine
 
 MAX_LOG_SPAN = 3.0      # largest range of ln ρ per panel of the choked air pulse
 

@@ -10,7 +10,8 @@ from rocketbook.models.whole.phases import TubePhase
 from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_, batch_rows
 from rocketbook.numerics.collocation import (accumulate, first_root, interpolate, nodes, picard,
                                              quadrature, subgrid)
-from rocketbook.numerics.integrate import first_crossing, refine
+from rocketbook.numerics.gauss import first_crossing
+from rocketbook.numerics.panels import refine
 
 MAX_TURNS = 4           # sign changes of the speed on a held heading within one phase
 

@@ -13,7 +13,8 @@ from rocketbook.models.whole.phases import AirPhase, WaterPhase
 from rocketbook.models.whole.powered import fly_powered, fly_tube, interval_state, root_rows
 from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_, batch_rows
 from rocketbook.numerics.collocation import PICARD_TOL, PaddedRule, PairedRule, subgrid
-from rocketbook.numerics.integrate import ConvergenceError, gauss_grid
+from rocketbook.numerics.gauss import gauss_grid
+from rocketbook.numerics.integrate import ConvergenceError
 
 NODES, COARSE = 16, 12
 TOLERANCE = 1e-10

@@ -1,0 +1,284 @@
+"""A powered phase of the paper's models as nested integrals over one variable.
+
+The paper's powered phases are *one-dimensional*: for the water rocket the surface speed
+dx/dt = f(x) (2-2′) and the acceleration a(x) (3-1′) depend on the water position x alone; for
+the gas rocket the pressure is a closed-form function of the vessel density ρ (chapter 5), so
+dρ/dt and dV/dt depend on ρ alone.  Time, velocity and height are therefore nested integrals
+over one variable q,
+
+    t(q) = ∫ dq/q̇,   V(q) = ∫ a dq/q̇,   X(q) = ∫ V dq/q̇,
+
+and no step-by-step time integration is needed.
+
+A powered phase is a sequence of :class:`Phase` objects in time order (pad, flight; choked,
+subsonic), each with a *base map* σ ∈ [-1, 1] → q chosen to remove the singularity it is known
+to meet (e.g. x = x_e - w², which cancels the square-root zero of the jet speed), cut into
+panels (``numerics.panels``); on each panel the integrands are sampled at the nodes of a
+Gauss-Legendre rule (``numerics.gauss``) and the panels are chained.  A whole batch of
+rockets is a handful of array operations (:class:`Powered`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from rocketbook.numerics.gauss import GaussGrid, falling_zero, running_integral_at
+from rocketbook.numerics.panels import graded_edges, refine
+
+
+@dataclass
+class Phase:
+    """One stretch of a powered phase, in one base variable.
+
+    ``base(σ)`` maps σ ∈ [-1, 1] (array (rows, m)) to the model's variable q and dq/dσ;
+    ``state(q, σ)`` returns (dq/dt, dV/dt) there (σ too, so that a model can compute small
+    differences such as x_e - x exactly from the map; the acceleration is ignored while
+    ``pad``: the rocket rests on its pad); ``left``/``right`` are the relative distances of singular points
+    beyond its ends (see :func:`graded_edges`); ``pieces`` a number of equal first cuts;
+    ``tag`` whatever the model wants back in the dense output (e.g. "choked"); ``cuts`` the
+    σ of its :func:`turning_points` when the model already knows them (they do not depend on
+    the level of refinement), else they are found.
+    """
+
+    base: Callable
+    state: Callable
+    pad: bool
+    left: np.ndarray
+    right: np.ndarray
+    pieces: int = 1
+    tag: object = None
+    cuts: np.ndarray | None = None
+
+
+def turning_points(phase: Phase, samples: int = 65, most: int = 3,
+                   iterations: int = 40, subset=None) -> np.ndarray:
+    """σ (rows, most) where the acceleration of a flight phase changes sign, padded with 1.
+
+    The velocity has its extrema there; used as panel edges, they give a short rise (a rocket
+    that barely lifts off and falls back) panels of its own instead of a sliver of one that
+    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by the
+    Illinois variant of regula falsi (superlinear, and safe: the bracket always holds the
+    sign change), all of a batch at once; the first ``most`` are kept.  ``subset(rows)``, if
+    given, builds the same phase for some rows only, so that the iterations evaluate just
+    the rockets that have a sign change.
+    """
+    s = np.linspace(-1.0, 1.0, samples)
+    rows = len(phase.left)
+    a = _rows_accel((phase.base, phase.state), np.arange(rows), rows,
+                    np.broadcast_to(s, (rows, samples)))
+    change = np.sign(a[:, :-1]) * np.sign(a[:, 1:]) < 0
+    out = np.ones((rows, most))
+    if not change.any():
+        return out
+    # the first `most` sign changes of each row: their brackets, as (r, most) arrays
+    order = np.argsort(~change, axis=1, kind="stable")[:, :most]
+    has = np.take_along_axis(change, order, 1)
+    lo, hi = s[order], s[order + 1]
+    f_lo = np.take_along_axis(a, order, 1)
+    f_hi = np.take_along_axis(a, order + 1, 1)
+    sub = has.any(axis=1)                              # only rows with a sign change
+    lo, hi, f_lo, f_hi, has = lo[sub], hi[sub], f_lo[sub], f_hi[sub], has[sub]
+    side = np.zeros(lo.shape)
+    rows_sub = np.nonzero(sub)[0]
+    if subset is not None:
+        part = subset(rows_sub)
+        base_rows, rows_sub, rows = (part.base, part.state), np.arange(len(rows_sub)), \
+            len(rows_sub)
+    else:
+        base_rows = phase.base, phase.state
+    for _ in range(iterations):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            m = np.where(has, (lo * f_hi - hi * f_lo) / (f_hi - f_lo), lo)
+        m = np.where(np.isfinite(m) & (m > lo) & (m < hi), m, 0.5 * (lo + hi))
+        f_m = _rows_accel(base_rows, rows_sub, rows, m)
+        left = np.sign(f_m) == np.sign(f_lo)             # the change is in [m, hi]
+        # Illinois: halve the stale end's value when the same end moves twice
+        f_hi = np.where(left & (side == 1), f_hi / 2, f_hi)
+        f_lo = np.where(~left & (side == -1), f_lo / 2, f_lo)
+        lo, f_lo = np.where(left, m, lo), np.where(left, f_m, f_lo)
+        hi, f_hi = np.where(left, hi, m), np.where(left, f_hi, f_m)
+        side = np.where(left, 1, -1)
+        # an edge needs no exactness, only to be close on the scale of the rise it cuts off,
+        # i.e. of its distance to the nearer end of the phase
+        if np.all(~has | (hi - lo <= np.maximum(1e-3 * np.minimum(1 + lo, 1 - hi), 1e-15))):
+            break
+    out[sub] = np.where(has, 0.5 * (lo + hi), 1.0)
+    return out
+
+
+def _rows_accel(base_state, rows_sub, rows, sig):
+    """The acceleration of the rows ``rows_sub`` of a batch of ``rows`` at σ (len, k)."""
+    base, state = base_state
+    if len(rows_sub) == rows:
+        full = np.array(sig, dtype=float)
+    else:
+        full = np.ones((rows, sig.shape[1]))
+        full[rows_sub] = sig
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q, _ = base(full)
+        return np.nan_to_num(state(q, full)[1])[rows_sub]
+
+
+class Powered:
+    """The nested integrals t, V, X of a powered phase over its panels (see module docstring).
+
+    Arrays are (rows, P, n) at the nodes of the P panels in time order, or (rows, P) per
+    panel: ``dtds``, ``dVds``, ``dXds`` (densities in the panel's σ), ``V_nodes``;
+    ``t_start``, ``V_start``, ``X_start`` at each panel's start; totals ``t_b``, ``V_b``,
+    ``X_b``.
+    """
+
+    def __init__(self, phases, grid: GaussGrid, level: int = 0):
+        self.phases, self.grid = phases, grid
+        parts = {key: [] for key in ("dtds", "dVds", "lo", "hi")}
+        pad, owner = [], []
+        for k, ph in enumerate(phases):
+            edges = graded_edges(ph.left, ph.right, ph.pieces)
+            if not ph.pad:                   # the extrema of V are panel edges too
+                cuts = turning_points(ph) if ph.cuts is None else ph.cuts
+                edges = np.sort(np.concatenate([edges, cuts], axis=1), axis=1)
+            # a panel empty for every rocket of the batch (a repeated edge) costs without
+            # contributing: drop it (the edges stay consecutive, since it was empty)
+            keep = np.any(np.diff(edges, axis=1) > 0, axis=0)
+            keep[0] |= not keep.any()
+            edges = np.concatenate([edges[:, :1], edges[:, 1:][:, keep]], axis=1)
+            edges = refine(edges, level)
+            lo, hi = edges[:, :-1], edges[:, 1:]
+            s = lo[..., None] + (hi - lo)[..., None] * (grid.nodes + 1) / 2   # (rows, P, n)
+            rows, panels, n = s.shape
+            sig = s.reshape(rows, panels * n)
+            q, dq = ph.base(sig)
+            jac = dq.reshape(s.shape) * ((hi - lo) / 2)[..., None]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rate, accel = ph.state(q, sig)
+                dtds = np.where(jac == 0, 0.0, jac / rate.reshape(s.shape))
+            if ph.pad:
+                dVds = np.zeros_like(dtds)
+            else:
+                dVds = np.where(dtds == 0, 0.0, accel.reshape(s.shape) * dtds)
+            for key, value in (("dtds", dtds), ("dVds", dVds), ("lo", lo), ("hi", hi)):
+                parts[key].append(value)
+            pad += [ph.pad] * panels
+            owner += [k] * panels
+        self.dtds, self.dVds = (np.concatenate(parts[key], axis=1) for key in ("dtds", "dVds"))
+        self.lo, self.hi = (np.concatenate(parts[key], axis=1) for key in ("lo", "hi"))
+        self.pad = np.array(pad, dtype=bool)
+        self.owner = np.array(owner)
+        w = grid.weights
+        dt = self.dtds @ w
+        dV = self.dVds @ w
+        self.t_start = np.cumsum(dt, axis=1) - dt
+        self.V_start = np.cumsum(dV, axis=1) - dV
+        self.V_nodes = self.V_start[..., None] + self.dVds @ grid.cumulative_t
+        self.dXds = self.V_nodes * self.dtds
+        dX = self.dXds @ w
+        self.X_start = np.cumsum(dX, axis=1) - dX
+        self.t_b, self.V_b, self.X_b = dt.sum(axis=1), dV.sum(axis=1), dX.sum(axis=1)
+        self.t_pad = (dt * self.pad).sum(axis=1)
+        # natural scales of the quantities, for relative error estimates
+        self.V_scale = np.abs(dV).sum(axis=1)
+        self.X_scale = np.abs(dX).sum(axis=1)
+
+    def duration(self, phase: int) -> np.ndarray:
+        """Time spent in phase number ``phase`` (rows,)."""
+        return ((self.dtds @ self.grid.weights) * (self.owner == phase)).sum(axis=1)
+
+    def apex(self, g, lifts):
+        """(apex_t, apex_height, panel, s) per row: the highest point of the flight.
+
+        After burnout the rocket coasts up for V_b/g; a highest point within the burn is
+        where V falls through zero in a panel (the interpolant of V located by Newton's
+        method), and the highest of these and the coast's apex is the apex.  ``panel`` is -1
+        where the apex comes after burnout, else the panel holding it and ``s`` its σ there.
+        """
+        grid = self.grid
+        up = np.maximum(self.V_b, 0.0)
+        apex_t = self.t_b + up / g
+        apex_h = np.where(self.V_b > 0, self.X_b + up**2 / (2 * g), -np.inf)
+        panel = np.full(len(apex_t), -1)
+        s_at = np.ones(len(apex_t))
+        V_end = self.V_start + self.dVds @ grid.weights
+        rising = (self.V_start > 0) | (self.V_nodes.max(axis=-1) > 0)
+        cross = lifts[:, None] & ~self.pad[None, :] & rising & (V_end <= 0)
+        rows, panels = np.nonzero(cross)
+        if rows.size:
+            s = falling_zero(self.V_nodes[rows, panels], self.dVds[rows, panels], grid)
+            h = self.X_start[rows, panels] + running_integral_at(
+                self.dXds[rows, panels], s, grid)
+            t = self.t_start[rows, panels] + running_integral_at(
+                self.dtds[rows, panels], s, grid)
+            for i in np.argsort(h, kind="stable"):            # the highest one wins
+                r = rows[i]
+                if h[i] > apex_h[r]:
+                    apex_h[r], apex_t[r], panel[r], s_at[r] = h[i], t[i], panels[i], s[i]
+        apex_h = np.where(np.isfinite(apex_h), apex_h, np.where(lifts, self.X_b, 0.0))
+        return apex_t, apex_h, panel, s_at
+
+    def dense(self, n: int, until=None) -> dict:
+        """The first row's series at about ``n`` samples (every phase boundary is one).
+
+        Samples are spread over the phases in proportion to their durations, evenly in each
+        phase's base σ.  ``until`` = (panel, s) stops at that point (an apex in the burn).
+        Returns arrays t, V, X, q (the model's variable), phase (index of the phase).
+        """
+        stop_panel, stop_s = until if until is not None else (-1, 1.0)
+        stop_phase = self.owner[stop_panel] if stop_panel >= 0 else len(self.phases)
+        stop_sigma = 1.0
+        if stop_panel >= 0:
+            lo, hi = self.lo[0, stop_panel], self.hi[0, stop_panel]
+            stop_sigma = lo + (hi - lo) * (stop_s + 1) / 2
+        spans = []
+        for k in range(len(self.phases)):
+            if k > stop_phase:
+                break
+            dur = float(self.duration(k)[0])
+            top = stop_sigma if k == stop_phase else 1.0
+            if k == stop_phase and stop_panel >= 0:
+                dur = float(self._at(stop_sigma, k, "dtds")[0]) - float(self._start(k))
+            spans.append((k, dur, top))
+        used = [sp for sp in spans if sp[1] > 0] or spans[:1]
+        total = sum(d for _, d, _ in used) or 1.0
+        n = max(n, len(used) + 1)
+        free = n - 1 - len(used)
+        share = [free * d / total for _, d, _ in used]
+        counts = [1 + int(np.floor(x)) for x in share]
+        for j in np.argsort([-(x % 1) for x in share], kind="stable")[: n - 1 - sum(counts)]:
+            counts[j] += 1
+        cols = {key: [] for key in ("t", "V", "X", "q", "phase")}
+        for (k, _, top), m in zip(used, counts):
+            sig = np.linspace(-1.0, top, m + 1)
+            if cols["t"]:
+                sig = sig[1:]
+            cols["t"].append(self._at(sig, k, "dtds"))
+            cols["V"].append(self._at(sig, k, "dVds"))
+            cols["X"].append(self._at(sig, k, "dXds"))
+            cols["q"].append(self.phases[k].base(sig[None, :])[0][0])
+            cols["phase"].append(np.full(len(sig), k))
+        out = {key: np.concatenate(value) for key, value in cols.items()}
+        out["t"][0] = out["V"][0] = out["X"][0] = 0.0
+        return out
+
+    def _start(self, phase):
+        first = int(np.argmax(self.owner == phase))
+        return self.t_start[0, first]
+
+    def _at(self, sigma, phase, density):
+        """Running t, V or X (by its density's name) of the first row at base σ of a phase."""
+        sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
+        idx = np.nonzero(self.owner == phase)[0]
+        lo, hi = self.lo[0, idx], self.hi[0, idx]
+        # the panel holding each σ: the last non-empty one starting at or before it
+        j = np.clip(np.searchsorted(lo, sigma, side="right") - 1, 0, len(idx) - 1)
+        while True:                                   # skip empty panels
+            empty = hi[j] <= lo[j]
+            if not np.any(empty & (j > 0)):
+                break
+            j = np.where(empty & (j > 0), j - 1, j)
+        p = idx[j]
+        width = np.where(hi[j] > lo[j], hi[j] - lo[j], 1.0)
+        s = np.clip(2 * (sigma - lo[j]) / width - 1, -1.0, 1.0)
+        start = {"dtds": self.t_start, "dVds": self.V_start, "dXds": self.X_start}[density]
+        dens = getattr(self, density)[0, p]
+        return start[0, p] + running_integral_at(dens, s, self.grid)
