@@ -217,7 +217,7 @@ def whole_rockets(draw):
 @given(whole_rockets())
 def test_whole_flight_against_solve_ivp(rocket):
     from rocketbook.models import whole
-    from rocketbook.reference.ivp import whole_flight_solve_ivp
+    from rocketbook.reference.whole_flight import whole_flight_solve_ivp
     try:
         f = fly_strictly(rocket)
     except ValueError as e:

@@ -33,7 +33,7 @@ def test_every_link_targets_a_notebook_and_one_of_its_headings(rows):
         stem = path.removesuffix(".ipynb")
         assert (vv.BOOK_DIR / path).is_file(), r.link
         assert anchor, r.link
-        assert anchor in {vv._slug(h) for h in vv._headings(stem)}, r.link
+        assert anchor in {vv.slug(h) for h in vv.headings(stem)}, r.link
 
 
 def test_link_refuses_missing_pages_and_headings():
@@ -43,7 +43,7 @@ def test_link_refuses_missing_pages_and_headings():
         vv.link("06-validation", "A heading that is not there")
     assert vv.link("06-validation", "The two typos") == (
         "[ch. 6, The two typos](06-validation.ipynb#the-two-typos)")
-    assert vv._slug("1 · Every number the paper reports") == (
+    assert vv.slug("1 · Every number the paper reports") == (
         "1--every-number-the-paper-reports")
 
 
@@ -80,7 +80,7 @@ def test_a_broken_closed_form_fails_its_row(monkeypatch):
 
 
 def test_a_broken_reference_solver_fails_its_row(monkeypatch):
-    from rocketbook.reference import ivp as reference
+    from rocketbook.reference import whole_flight as reference
 
     real = reference.whole_flight_solve_ivp
 

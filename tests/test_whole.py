@@ -13,7 +13,7 @@ import rocketbook as rb
 from rocketbook.reference import asen2012
 from rocketbook.models import whole
 from rocketbook.models.whole.sampling import single
-from rocketbook.reference.ivp import whole_flight_solve_ivp
+from rocketbook.reference.whole_flight import whole_flight_solve_ivp
 
 PAPER_FIELDS = ("p0", "fill", "p_atm", "bottle_area", "length", "nozzle_area", "dry_mass",
                 "T0", "gamma", "rho", "g")

@@ -1,6 +1,6 @@
 """``make bench``, the whole flight (rocketbook.models.whole): sweeps against a solve_ivp loop.
 
-The baseline is ``rocketbook.reference.ivp.whole_flight_solve_ivp`` (solve_ivp, DOP853, with
+The baseline is ``rocketbook.reference.whole_flight.whole_flight_solve_ivp`` (solve_ivp, DOP853, with
 events) looped over the rockets, at the loosest tolerance that still gives the apex height
 (vertical) or the range (slanted) to the target accuracy, calibrated against a tight run; the
 sweep runs with ``tolerance`` at that same target.  The errors of both against the tight run
@@ -17,7 +17,7 @@ OPTIONS = dict(drag_coefficient=0.5, air_pulse=True, air_mass=True)
 
 
 def _calibrate(rockets, key, exact):
-    from rocketbook.reference.ivp import whole_flight_solve_ivp
+    from rocketbook.reference.whole_flight import whole_flight_solve_ivp
     for rtol in (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 1e-8, 1e-9, 1e-10):
         got = np.array([whole_flight_solve_ivp(r, rtol=rtol, atol=rtol * 1e-3)[key]
                         for r in rockets])
@@ -29,7 +29,7 @@ def _calibrate(rockets, key, exact):
 
 def _case(report, name, rocket, key, arrays, rockets):
     import rocketbook as rb
-    from rocketbook.reference.ivp import whole_flight_solve_ivp
+    from rocketbook.reference.whole_flight import whole_flight_solve_ivp
     quantity = "apex_height" if key == "apex_height" else "landing_downrange"
     sweep = best_time(lambda: rb.sweep(rocket, quantity=quantity, tolerance=ACCURACY / 10,
                                        **arrays), number=2)

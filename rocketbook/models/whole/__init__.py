@@ -37,7 +37,7 @@ with 12 nodes per panel (10 and 8 from a tolerance of ``LOOSE`` up), both in one
 twice the rows (``collocation.PairedRule``); their difference is the error estimate, and the
 panels are halved until it is below ``TOLERANCE`` for every rocket of the batch
 (``Flight.error_estimate``).
-tests/test_whole.py checks the results against ``rocketbook.reference.ivp.whole_flight_solve_ivp``
+tests/test_whole.py checks the results against ``rocketbook.reference.whole_flight.whole_flight_solve_ivp``
 (an independent time-stepping solution) over random rockets and every option.
 
 Limits of the model, each a clear error rather than a silent answer: a launch angle below 90

@@ -1,0 +1,135 @@
+"""Measurements: the thrust stand's records per year, the ideal stand of chapter 7, and the
+wind-tunnel drag band."""
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from rocketbook.validation.vv.registry import (AGREES, EXPLAINED, MEASUREMENTS, UNEXPLAINED, check,
+                                              link, row)
+
+
+def _stand_rocket(gauge, water_kg, **options):
+    """Chapter 13's model of the course's rocket on the stand (``stand.standard_rocket``:
+    the set-up of the records' READMEs, the stand's physics on) at a test's own recorded
+    gauge pressure [Pa] and water mass [kg]."""
+    from rocketbook.measurements import stand
+
+    return stand.standard_rocket(gauge_pressure=gauge, water_mass=water_kg, **options)
+
+
+@functools.lru_cache(maxsize=None)
+def _stand_years() -> dict:
+    """Per year: the records' metrics, the stand's τ (chapter 13's rule: the median fitted
+    τ, or a stand that holds its load), and the model's metrics through that stand at each
+    test's own recorded water mass and gauge pressure."""
+    from rocketbook.measurements import data
+    from rocketbook.measurements import stand
+
+    years = {}
+    for s in data.multiyear_static_tests():
+        years.setdefault(s.year, []).append(s)
+    out = {}
+    for year, tests in sorted(years.items()):
+        fits = [stand.fit_time_constant(s) for s in tests]
+        tau = stand.stand_time_constant(fits)
+        measured = [stand.metrics(s.t, s.thrust) for s in tests]
+        model = []
+        for s in tests:
+            firing = stand.static_firing(_stand_rocket(s.gauge_pressure, s.water_mass))
+            model.append(stand.metrics(firing.t, firing.reading(tau)))
+        out[year] = dict(tests=tests, tau=tau, measured=measured, model=model)
+    return out
+
+
+STAND_METRICS = (("peak", "peak", ".0f", "N"), ("burn_time", "burn time", ".3f", "s"),
+                 ("impulse", "impulse in the window", ".1f", "N·s"))
+
+
+@check(MEASUREMENTS, "stand")
+def stand_per_year():
+    """Chapter 13: per year, the model through the identified stand against the records."""
+    rows = []
+    where = link("13-thrust-stand", "The model on the stand, compared like with like")
+    for year, y in _stand_years().items():
+        stand_text = ("a stand that holds" if np.isinf(y["tau"])
+                      else f"τ = {y['tau']:.3f} s")
+        for key, label, fmt, unit in STAND_METRICS:
+            m = [getattr(x, key) for x in y["measured"]]
+            p = [getattr(x, key) for x in y["model"]]
+            overlap = min(p) <= max(m) and max(p) >= min(m)
+            rows.append(row(
+                f"{year} ({len(m)} tests, {stand_text}): the model's {label} through the "
+                "stand vs the records", "overlap with the measured range",
+                f"model {min(p):{fmt}}–{max(p):{fmt}} {unit}, measured "
+                f"{min(m):{fmt}}–{max(m):{fmt}} {unit}",
+                AGREES if overlap else UNEXPLAINED, where,
+                "" if overlap else ("model above" if min(p) > max(m) else "model below")
+                + "; chapter 13 bounds the named physics left"))
+    return rows
+
+
+@check(MEASUREMENTS, "stand")
+def ideal_stand_chapter7():
+    """Chapter 7: the paper's model, read as an ideal stand, against the 2018 records'
+    impulse; the difference is explained if the like-with-like comparison through the
+    identified stand (chapter 13) agrees for 2018."""
+    from rocketbook.measurements import data
+    from rocketbook.measurements import stand
+
+    tests = data.static_tests()
+    s0 = tests[0]
+    firing = stand.static_firing(_stand_rocket(s0.gauge_pressure, s0.water_mass))
+    thrust_only = float(np.trapezoid(firing.thrust, firing.t))
+    measured = [s.impulse(stand.THRESHOLD) for s in tests]
+    inside = min(measured) <= thrust_only <= max(measured)
+    y2018 = _stand_years().get(2018)
+    like = (y2018 is not None
+            and min(x.impulse for x in y2018["model"]) <= max(x.impulse
+                                                             for x in y2018["measured"])
+            and max(x.impulse for x in y2018["model"]) >= min(x.impulse
+                                                             for x in y2018["measured"]))
+    verdict = AGREES if inside else (EXPLAINED if like else UNEXPLAINED)
+    return row("2018 records (6 tests): the model's thrust impulse vs the impulse "
+               f"above {stand.THRESHOLD:g} N read as thrust", "within the measured range",
+               f"model {thrust_only:.1f} N·s, measured {min(measured):.1f}–"
+               f"{max(measured):.1f} N·s", verdict, link("07-beyond",
+                                                           "What agrees, what does not, "
+                                                           "and why"),
+               "the stand is not an ideal one: through the identified stand the 2018 "
+               "impulses overlap (row above)" if verdict == EXPLAINED else
+               "model: chapter 13's physics, C_d = 1, test 1's inputs")
+
+
+# -- the wind-tunnel drag band (an optional check: rocketbook/measurements/tunnel.py) ----------------------
+ASSUMED_DRAG_COEFFICIENT = 0.5
+"""The C_D chapters 9, 11 and 12 assume ("a bottle with fins, a common estimate"), as the
+CU Boulder course's verification case does (``asen2012.verification_case()["CD"]``)."""
+
+
+@check(MEASUREMENTS, "tunnel", requires="rocketbook.measurements.tunnel")
+def tunnel_drag_band():
+    """Chapter 14: the assumed C_D against the band the wind-tunnel runs give.
+
+    Registered with ``requires="rocketbook.measurements.tunnel"``: the one check left out, not failed,
+    while that module does not exist.  More tunnel rows go here, in the same group."""
+    from rocketbook.reference import asen2012
+    from rocketbook.measurements import data
+    from rocketbook.measurements import tunnel
+
+    runs = data.wind_tunnel_runs()
+    own = [tunnel.drag_fit(r) for r in runs]
+    sigma = tunnel.pooled_sigma(own)
+    fits = [tunnel.drag_fit(r, sigma=sigma) for r in runs]
+    lo, hi = tunnel.drag_band(fits)
+    assumed = asen2012.verification_case()["CD"]
+    if assumed != ASSUMED_DRAG_COEFFICIENT:
+        raise ValueError("the course's C_D is no longer the chapters' 0.5")
+    inside = lo <= assumed <= hi
+    return row(f"the C_D = {assumed:g} of chapters 9, 11, 12 and the course vs the "
+               f"wind-tunnel band over {len(fits)} tunnel runs", "within the measured band",
+               f"band {lo:.3f}–{hi:.3f}", AGREES if inside else UNEXPLAINED,
+               link("14-drag-and-bands", "The band over the rockets"),
+               "" if inside else ("above the band: chapter 14 flies the measured band "
+                                  "instead" if assumed > hi else "below the band"))
