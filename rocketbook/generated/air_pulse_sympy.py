@@ -1,7 +1,7 @@
 # Generated from book/08-air-pulse.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/08-air-pulse.ipynb.
 
-Load them with ``rocketbook.codegen.load("air_pulse")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("air_pulse")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/03-compressible-bernoulli.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/03-compressible-bernoulli.ipynb.
 
-Load them with ``rocketbook.codegen.load("compressible_bernoulli")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("compressible_bernoulli")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/11-distance.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/11-distance.ipynb.
 
-Load them with ``rocketbook.codegen.load("distance")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("distance")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

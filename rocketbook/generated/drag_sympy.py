@@ -1,7 +1,7 @@
 # Generated from book/09-drag-coast.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/09-drag-coast.ipynb.
 
-Load them with ``rocketbook.codegen.load("drag")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("drag")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/12-loss-budget.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/12-loss-budget.ipynb.
 
-Load them with ``rocketbook.codegen.load("energy_budget")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("energy_budget")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/05-gas-flight.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/05-gas-flight.ipynb.
 
-Load them with ``rocketbook.codegen.load("gas_flight")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("gas_flight")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

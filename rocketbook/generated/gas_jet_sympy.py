@@ -1,7 +1,7 @@
 # Generated from book/04-gas-jet.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/04-gas-jet.ipynb.
 
-Load them with ``rocketbook.codegen.load("gas_jet")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("gas_jet")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/10-real-nozzle-launch.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/10-real-nozzle-launch.ipynb.
 
-Load them with ``rocketbook.codegen.load("real_jet")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("real_jet")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/13-thrust-stand.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/13-thrust-stand.ipynb.
 
-Load them with ``rocketbook.codegen.load("stand_response")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("stand_response")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/02-water-flight.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/02-water-flight.ipynb.
 
-Load them with ``rocketbook.codegen.load("water_flight")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("water_flight")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {

@@ -1,7 +1,7 @@
 # Generated from book/01-water-jet.ipynb by `make codegen`. Do not edit.
 """SymPy expressions derived and verified in book/01-water-jet.ipynb.
 
-Load them with ``rocketbook.codegen.load("water_jet")``; each entry is the
+Load them with ``rocketbook.symbolic.codegen.load("water_jet")``; each entry is the
 ``sympy.srepr`` text of one expression, with its equation number and description."""
 
 EXPRESSIONS = {
