@@ -9,6 +9,8 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from rocketbook.numerics.integrate import contract_scales
+
 
 @dataclass(frozen=True)
 class Event:
@@ -186,11 +188,11 @@ class Flight:
         apex time; velocities against the largest speed reached, at least g·t_b; heights
         against the largest height reached, at least g·t_b²/2 (what gravity alone gives over
         the burn, so that a rocket that barely moves is not judged on meaningless digits)."""
-        t = max(self.burnout.t, self.apex.t, 1e-300)
-        gt = self.g * self.burnout.t
-        V = max(float(np.max(np.abs(self.velocity))), abs(self.burnout.velocity), gt, 1e-300)
-        X = max(float(np.max(np.abs(self.height))), abs(self.apex.height),
-                gt * self.burnout.t / 2, 1e-300)
+        t, V, X = (float(s) for s in contract_scales(
+            [self.burnout.t, self.apex.t, 1e-300],
+            [np.max(np.abs(self.velocity)), self.burnout.velocity, 1e-300],
+            [np.max(np.abs(self.height)), self.apex.height, 1e-300],
+            self.g, self.burnout.t))
         return dict(burnout_t=t, apex_t=t, burnout_velocity=V, burnout_height=X,
                     apex_height=X)
 

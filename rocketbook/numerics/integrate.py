@@ -51,18 +51,34 @@ class ConvergenceError(RuntimeError):
     """The quadrature could not meet its accuracy target for some rocket."""
 
 
+def contract_scales(times, speeds, lengths, g=None, burn_time=None):
+    """The scales of the accuracy contract, ``(t, V, X)``, the one definition every model
+    and ``Flight.scales`` use: the largest of the ``times``; the largest of the ``speeds``
+    and the largest of the ``lengths`` (heights, distances), with ``g`` and ``burn_time``
+    at least g·t_b and g·t_b²/2, what gravity alone gives over the burn, so that a rocket
+    that barely moves is not judged on digits that mean nothing.  Each argument is a list
+    of arrays (or numbers) over the rockets; magnitudes are taken, and a NaN (an event a
+    flight does not have) is ignored unless every entry is NaN."""
+    def largest(values):
+        return np.fmax.reduce([np.abs(np.asarray(v, dtype=float)) for v in values])
+    speeds, lengths = list(speeds), list(lengths)
+    if g is not None:
+        g_t = g * burn_time
+        speeds.append(g_t)
+        lengths.append(g_t * burn_time / 2)
+    return (largest(times) if times else None), largest(speeds), largest(lengths)
+
+
 def scales(result: dict) -> dict:
-    """The scale against which each quantity's error is measured: its own size, or the size
-    of what it integrates where it passes near zero (a velocity that ends near 0, say).  The
-    models' ``V_scale`` and ``X_scale`` are at least g·t_b and g·t_b²/2, what gravity alone
-    gives over the burn, so that a rocket that barely moves is not judged on digits that
-    mean nothing."""
-    t_scale = np.maximum(np.abs(result["burnout_t"]), np.abs(result["apex_t"]))
-    X_scale = np.maximum.reduce([np.abs(result["burnout_height"]), np.abs(result["apex_height"]),
-                                 result["X_scale"]])
-    return dict(burnout_t=t_scale, apex_t=t_scale, burnout_height=X_scale, apex_height=X_scale,
-                burnout_velocity=np.maximum(np.abs(result["burnout_velocity"]),
-                                            result["V_scale"]))
+    """The scale against which each of the :data:`QUANTITIES` is measured
+    (:func:`contract_scales`): its own size, or the size of what it integrates where it
+    passes near zero (a velocity that ends near 0, say); the models' ``V_scale`` and
+    ``X_scale`` already hold gravity's floor."""
+    t, V, X = contract_scales([result["burnout_t"], result["apex_t"]],
+                              [result["burnout_velocity"], result["V_scale"]],
+                              [result["burnout_height"], result["apex_height"],
+                               result["X_scale"]])
+    return dict(burnout_t=t, apex_t=t, burnout_height=X, apex_height=X, burnout_velocity=V)
 
 
 def estimate(coarse: dict, fine: dict) -> np.ndarray:
@@ -178,10 +194,10 @@ def levels(phases_for, g, lifts, nodes: int, extra=None):
         pw = Powered(phases, grid, level)
         gg = g[idx]
         apex_t, apex_h, _, _ = pw.apex(gg, lifts[idx])
+        _, V_scale, X_scale = contract_scales([], [pw.V_scale], [pw.X_scale], gg, pw.t_b)
         out = dict(burnout_t=pw.t_b, burnout_velocity=pw.V_b, burnout_height=pw.X_b,
                    apex_t=apex_t, apex_height=apex_h, liftoff_t=pw.t_pad,
-                   V_scale=np.maximum(pw.V_scale, gg * pw.t_b),
-                   X_scale=np.maximum(pw.X_scale, gg * pw.t_b**2 / 2))
+                   V_scale=V_scale, X_scale=X_scale)
         if extra is not None:
             out.update(extra(pw))
         return out

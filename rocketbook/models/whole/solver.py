@@ -14,7 +14,7 @@ from rocketbook.models.whole.powered import fly_powered, fly_tube, interval_stat
 from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_, batch_rows
 from rocketbook.numerics.collocation import PICARD_TOL, PaddedRule, PairedRule, subgrid
 from rocketbook.numerics.gauss import gauss_grid
-from rocketbook.numerics.integrate import ConvergenceError
+from rocketbook.numerics.integrate import ConvergenceError, contract_scales
 
 NODES, COARSE = 16, 12
 TOLERANCE = 1e-10
@@ -231,11 +231,13 @@ REPORTED = ("water_out_t", "water_out_height", "water_out_speed", "burnout_t",
 
 
 def scales(out, q):
-    t = np.nanmax(np.stack([out["landing_t"], out["apex_t"], out["burnout_t"]]), axis=0)
-    gt = q["g"] * out["burnout_t"]
-    V = np.nanmax(np.stack([out["burnout_speed"], out["landing_speed"], gt]), axis=0)
-    X = np.nanmax(np.stack([np.abs(out["apex_height"]), np.abs(out["landing_downrange"]),
-                            gt * out["burnout_t"] / 2]), axis=0)
+    """Each reported event's scale (:func:`rocketbook.numerics.integrate.contract_scales`):
+    times against the longest time, speeds against the largest speed, heights and
+    distances against the largest of them."""
+    t, V, X = contract_scales([out["landing_t"], out["apex_t"], out["burnout_t"]],
+                              [out["burnout_speed"], out["landing_speed"]],
+                              [out["apex_height"], out["landing_downrange"]],
+                              q["g"], out["burnout_t"])
     kind = {"t": t, "height": X, "speed": V, "downrange": X}
     return {k: kind[k.rsplit("_", 1)[1]] for k in REPORTED}
 
