@@ -259,7 +259,8 @@ def _phases(p, idx):
     for pad, (hi, lo) in ((True, (rho0, np.maximum(rho_c, rho_l))),
                           (False, (np.maximum(rho_l, rho_c), rho_c))):
         out.append(("choked", pad, Phase(_log_map(hi, lo), state(True), pad, none, none,
-                                         pieces=pieces, tag="choked")))
+                                         pieces=pieces, tag="choked",
+                                         empty=not bool(np.any(hi > lo)))))
     for pad, (hi, lo) in ((True, (rho_c, np.minimum(rho_c, np.maximum(rho_b, rho_l)))),
                           (False, (np.minimum(rho_l, rho_c), rho_b))):
         base, w_hi, w_lo = _w_map(hi, lo, rho_b)
@@ -269,7 +270,7 @@ def _phases(p, idx):
             left = np.where(width > 0, np.sqrt(hi) / width, np.inf)
             right = np.where(width > 0, np.sqrt(lo) / width, np.inf)
         out.append(("subsonic", pad, Phase(base, state(False, w_hi, w_lo), pad, left, right,
-                                           tag="subsonic")))
+                                           tag="subsonic", empty=not bool(np.any(width > 0)))))
     order = [("choked", True), ("subsonic", True), ("choked", False), ("subsonic", False)]
     return [ph for key in order for (tag, pad, ph) in out if (tag, pad) == key]
 
@@ -350,11 +351,13 @@ def _prepare(p):
     return q
 
 
-def _level(q, nodes):
+def _level(q, nodes, shared=None, keep=None):
     """``at_level(level, idx)`` for :func:`rocketbook.numerics.integrate.converge` (see
-    :func:`rocketbook.numerics.integrate.levels`), with the time spent choked."""
+    :func:`rocketbook.numerics.integrate.levels`, also for ``shared`` and ``keep``), with
+    the time spent choked."""
     return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes,
-                  extra=lambda pw: dict(choke_t=pw.duration(0) + pw.duration(2)))
+                  extra=lambda pw: dict(choke_t=pw.duration(0) + pw.duration(2)),
+                  shared=shared, keep=keep)
 
 
 def _describe(p):
@@ -372,7 +375,12 @@ def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = Non
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     nrow = len(q["p0"])
-    out = solve(lambda n: _level(q, n), nrow, _describe(p), nodes, tol)
+    # the phases and their turning points are the same for both rules; a single rocket
+    # keeps its last Powered, the one its result came from, for sample_flight
+    shared, keep = {}, ({} if nrow == 1 else None)
+    out = solve(lambda n: _level(q, n, shared, keep), nrow, _describe(p), nodes, tol)
+    if keep is not None:
+        q["powered"] = keep
     vac = q["vacuum"]
     # in vacuum the jet never stops: the powered phase is cut at the apex when that comes
     # within it, else where what the jet has left to give is negligible (see _prepare)
@@ -393,9 +401,11 @@ def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = Non
 def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     cb, gj, gf = _generated()
     r = rocket
-    grid = gauss_grid(NODES if nodes is None else int(nodes))
-    phases = _phases(q, np.array([0]))
-    pw = Powered(phases, grid, int(sol["level"][0]))
+    n = NODES if nodes is None else int(nodes)
+    pw = q.get("powered", {}).get(n)          # the one the result came from (solve_batch)
+    if pw is None or pw.t_b.shape[0] != 1:
+        pw = Powered(_phases(q, np.array([0])), gauss_grid(n), int(sol["level"][0]))
+    phases = pw.phases
     _, _, panel, s_top = pw.apex(q["g"][:1], q["lifts"][:1])
     vacuum = bool(sol["vacuum"][0])
     in_burn = vacuum and int(panel[0]) >= 0

@@ -207,7 +207,8 @@ def _phase(q, idx, a, b, pad):
         return speed, (None if pad else _accel(q, idx, xs))
 
     left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx], q["use_w"][idx])
-    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight")
+    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight",
+                 empty=bool(np.all(a == b)))
 
 
 def singular_distances(a, b, xe, xp, uw):
@@ -215,22 +216,31 @@ def singular_distances(a, b, xe, xp, uw):
     nearest singular points lie, in units of the phase's span in its base variable (x, or
     w where ``uw``): x = 0 on the left, on the right the pole of 1/M at ``xp`` and the jet's
     stop at ``xe``.  ``inf`` where there is none, or the phase is empty."""
+    every_w, no_w = bool(np.all(uw)), not np.any(uw)    # a batch is usually all one kind
     with np.errstate(divide="ignore", invalid="ignore"):
-        span_x = b - a
-        left_x = a / span_x                                         # x = 0
-        right_x = np.minimum(xp - b, np.where(np.isfinite(xe), xe - b, np.inf)) / span_x
-        xe_w = np.where(uw, xe, 0.0)
-        wa1, wb1 = np.sqrt(np.where(uw, xe_w - a, 0.0)), np.sqrt(np.maximum(xe_w - b, 0.0))
-        span_w = wa1 - wb1
-        left_w = (np.sqrt(xe_w) - wa1) / span_w                     # x = 0 is w = √x_e
-        pole_w = np.where(xp < xe_w, wb1 - np.sqrt(np.maximum(xe_w - xp, 0.0)),
-                          np.sqrt(wb1**2 + np.maximum(xp - xe_w, 0.0)))
-        right_w = pole_w / span_w
-    left = np.where(uw, left_w, left_x)
-    right = np.where(uw, right_w, right_x)
+        if not every_w:
+            span_x = b - a
+            left_x = a / span_x                                     # x = 0
+            right_x = np.minimum(xp - b, np.where(np.isfinite(xe), xe - b, np.inf)) / span_x
+        if not no_w:
+            xe_w = np.where(uw, xe, 0.0)
+            wa1, wb1 = np.sqrt(np.where(uw, xe_w - a, 0.0)), np.sqrt(np.maximum(xe_w - b, 0.0))
+            span_w = wa1 - wb1
+            left_w = (np.sqrt(xe_w) - wa1) / span_w                 # x = 0 is w = √x_e
+            pole_w = np.where(xp < xe_w, wb1 - np.sqrt(np.maximum(xe_w - xp, 0.0)),
+                              np.sqrt(wb1**2 + np.maximum(xp - xe_w, 0.0)))
+            right_w = pole_w / span_w
+    if every_w:
+        left, right = left_w, right_w
+    elif no_w:
+        left, right = left_x, right_x
+    else:
+        left, right = np.where(uw, left_w, left_x), np.where(uw, right_w, right_x)
+    # an empty phase, or a NaN distance: none (inf)
     empty = ~(b > a)
-    left, right = np.where(empty, np.inf, left), np.where(empty, np.inf, right)
-    return np.nan_to_num(left, nan=np.inf), np.nan_to_num(right, nan=np.inf)
+    left = np.where(empty | np.isnan(left), np.inf, left)
+    right = np.where(empty | np.isnan(right), np.inf, right)
+    return left, right
 
 
 def _phases(q, idx):
@@ -238,10 +248,11 @@ def _phases(q, idx):
     return [_phase(q, idx, x0, xl, True), _phase(q, idx, xl, xend, False)]
 
 
-def _level(q, nodes):
+def _level(q, nodes, shared=None, keep=None):
     """``at_level(level, idx)`` for :func:`rocketbook.numerics.integrate.converge` (see
-    :func:`rocketbook.numerics.integrate.levels`)."""
-    return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes)
+    :func:`rocketbook.numerics.integrate.levels`, also for ``shared`` and ``keep``)."""
+    return levels(lambda idx: _phases(q, idx), q["g"], q["lifts"], nodes, shared=shared,
+                  keep=keep)
 
 
 def describe_rows(p):
@@ -262,8 +273,13 @@ def solve_batch(p: dict, nodes: int | None = None,
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     rows = len(q["x0"])
-    out = solve(lambda n: _level(q, n), rows, describe_rows(p), nodes, tol)
+    # the phases and their turning points are the same for both rules; a single rocket
+    # keeps its last Powered, the one its result came from, for sample_flight
+    shared, keep = {}, ({} if rows == 1 else None)
+    out = solve(lambda n: _level(q, n, shared, keep), rows, describe_rows(p), nodes, tol)
     out.update(lifts=q["lifts"], x_end=q["x_end"], x_e=q["x_e"])
+    if keep is not None:
+        q["powered"] = keep
     return out, q
 
 
@@ -271,9 +287,10 @@ def sample_flight(rocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     """The :class:`Flight` of one rocket from :func:`solve_batch`'s results for it."""
     wj, wf = _generated()
     r = rocket
-    grid = gauss_grid(NODES if nodes is None else int(nodes))
-    pw = Powered(_phases(q, np.array([0])), grid, int(sol["level"][0]))
-    _, _, panel, s_top = pw.apex(q["g"][:1], q["lifts"][:1])
+    n = NODES if nodes is None else int(nodes)
+    pw = q.get("powered", {}).get(n)          # the one the result came from (solve_batch)
+    if pw is None or pw.t_b.shape[0] != 1:
+        pw = Powered(_phases(q, np.array([0])), gauss_grid(n), int(sol["level"][0]))
     d = pw.dense(samples)
     x = d["q"]
     x0 = r.x0

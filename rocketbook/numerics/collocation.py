@@ -155,10 +155,12 @@ def _panel_integrals(grid, G):
         g = G[..., 0]
         local, total = (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
     else:
-        # nodes first: one matrix product for every row, panel and component
-        flat = np.ascontiguousarray(G.transpose(2, 0, 1, 3)).reshape(n, -1)
-        local = (grid.cumulative @ flat).reshape(n, rows, panels, k).transpose(1, 2, 0, 3)
-        total = (grid.weights @ flat).reshape(rows, panels, k)
+        # nodes last: one matrix product for every row, panel and component (the copy that
+        # swaps the last two axes moves less than one putting the nodes first, and the
+        # product's result comes back as a view)
+        flat = np.ascontiguousarray(G.swapaxes(2, 3)).reshape(-1, n)
+        local = (flat @ grid.cumulative_t).reshape(rows, panels, k, n).swapaxes(2, 3)
+        total = (flat @ grid.weights).reshape(rows, panels, k)
     if isinstance(grid, PaddedRule):
         # The repeated slots hold the last node's integral by construction: copied, since
         # the product computes each slot's row of equal coefficients in an order the BLAS

@@ -24,8 +24,15 @@ class GaussGrid:
         self.coefficients = np.linalg.inv(vander)
         # Running integral from -1: integrate each Lagrange basis polynomial.
         basis_int = _leg.legint(self.coefficients, lbnd=-1, axis=0)   # (n+1, n) coefficients
+        self.basis_int = basis_int
         self.cumulative = _leg.legvander(self.nodes, n) @ basis_int   # (n, n)
         self.cumulative_t = np.ascontiguousarray(self.cumulative.T)   # values @ cumulative_t
+
+    def running(self, points) -> np.ndarray:
+        """Rows mapping values at the nodes to the running integral of their interpolant
+        from -1 to each of ``points`` (a vector in [-1, 1]): shape (len(points), n)."""
+        points = np.asarray(points, dtype=float)
+        return _leg.legvander(points, self.n) @ self.basis_int
 
     def interpolation(self, points) -> np.ndarray:
         """Rows mapping values at the nodes to the interpolant at ``points`` (in [-1, 1]).

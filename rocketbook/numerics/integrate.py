@@ -173,25 +173,41 @@ def method_text(variable: str, powered: "Powered", estimate: float):
     return text + f", estimated relative error {estimate:.1e}", estimate
 
 
-def levels(phases_for, g, lifts, nodes: int, extra=None):
+def levels(phases_for, g, lifts, nodes: int, extra=None, shared: dict | None = None,
+           keep: dict | None = None):
     """``at_level(level, idx)`` for :func:`converge`: the results of the rockets ``idx``
     with every panel halved ``level`` times, from a model's ``phases_for(idx)`` (its powered
     phase as :class:`Phase` objects), its gravity ``g`` and lift-off flags ``lifts`` (arrays
-    over the batch).  ``extra(powered)`` adds model-specific results.  The turning points of
-    each flight phase are found once, for the whole batch, and reused at every level."""
+    over the batch).  ``extra(powered)`` adds model-specific results.  The phases of the
+    whole batch are built once, and the turning points of each flight phase found once,
+    for the whole batch, and reused at every level; pass the same dict ``shared`` to the
+    levels of both rules (neither depends on the rule) to share them between the rules too.
+    ``keep``, a dict, receives the last :class:`Powered` built under ``keep[nodes]`` (for a
+    single rocket: the one its result came from, which its sampled flight reuses)."""
     grid = gauss_grid(nodes)
-    cuts = {}
-    everyone = np.arange(len(g))
+    shared = {} if shared is None else shared
+    cuts = shared.setdefault("cuts", {})
+    rows = len(g)
+    everyone = np.arange(rows)
+
+    def phases_of(idx):
+        if len(idx) != rows:
+            return phases_for(idx)
+        if "phases" not in shared:           # the whole batch (idx is every row, in order)
+            shared["phases"] = phases_for(everyone)
+        return shared["phases"]
 
     def at_level(level, idx):
-        phases = phases_for(idx)
+        phases = phases_of(idx)
         for k, ph in enumerate(phases):
-            if not ph.pad:
+            if not ph.pad and not ph.empty:
                 if k not in cuts:
-                    cuts[k] = turning_points(phases_for(everyone)[k],
+                    cuts[k] = turning_points(phases_of(everyone)[k],
                                              subset=lambda ii, k=k: phases_for(ii)[k])
-                ph.cuts = cuts[k][idx]
+                ph.cuts = cuts[k] if len(idx) == rows else cuts[k][idx]
         pw = Powered(phases, grid, level)
+        if keep is not None:
+            keep[nodes] = pw
         gg = g[idx]
         apex_t, apex_h, _, _ = pw.apex(gg, lifts[idx])
         _, V_scale, X_scale = contract_scales([], [pw.V_scale], [pw.X_scale], gg, pw.t_b)

@@ -26,11 +26,15 @@ def graded_edges(left, right, pieces: int = 1, most: int = 48) -> np.ndarray:
     """
     n_l, n_r = _halvings(left, most), _halvings(right, most)
     rows = n_l.shape[0]
+    top_l, top_r = int(n_l.max(initial=0)), int(n_r.max(initial=0))
+    if top_l == 0 and top_r == 0:            # no grading: the same equal cuts in every row
+        u = np.arange(pieces + 1) / pieces
+        return np.tile(2 * u - 1, (rows, 1))
     u = [np.zeros(rows), np.ones(rows)]
     u += [np.full(rows, k / pieces) for k in range(1, pieces)]
-    for k in range(1, int(n_l.max(initial=0)) + 1):
+    for k in range(1, top_l + 1):
         u.append(np.where(k <= n_l, 0.5**k, 0.0))
-    for k in range(1, int(n_r.max(initial=0)) + 1):
+    for k in range(1, top_r + 1):
         u.append(np.where(k <= n_r, 1 - 0.5**k, 1.0))
     return 2 * np.sort(np.stack(u, axis=1), axis=1) - 1
 
@@ -41,6 +45,8 @@ def _halvings(distance, most: int) -> np.ndarray:
     # "no singular point" may be huge: (its 1/d is 0, log2 -inf, and unused)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         d = np.asarray(distance, dtype=float) * GRADING
+        if not (d < 1).any():                # nothing near (the usual case)
+            return np.zeros(d.shape, dtype=int)
         n = np.ceil(np.log2(1 / np.maximum(d, 2.0**-most)))
     return np.where(d < 1, np.minimum(n, most), 0).astype(int)
 

@@ -39,7 +39,8 @@ class Phase:
     beyond its ends (see :func:`graded_edges`); ``pieces`` a number of equal first cuts;
     ``tag`` whatever the model wants back in the dense output (e.g. "choked"); ``cuts`` the
     σ of its :func:`turning_points` when the model already knows them (they do not depend on
-    the level of refinement), else they are found.
+    the level of refinement), else they are found.  ``empty``: the phase is empty for every
+    rocket of the batch (a == b: e.g. no wait on the pad), so it gets no panels at all.
     """
 
     base: Callable
@@ -50,6 +51,7 @@ class Phase:
     pieces: int = 1
     tag: object = None
     cuts: np.ndarray | None = None
+    empty: bool = False
 
 
 def turning_points(phase: Phase, samples: int = 65, most: int = 3,
@@ -135,6 +137,8 @@ class Powered:
         parts = {key: [] for key in ("dtds", "dVds", "lo", "hi")}
         pad, owner = [], []
         for k, ph in enumerate(phases):
+            if ph.empty:                     # no panels: it contributes nothing
+                continue
             edges = graded_edges(ph.left, ph.right, ph.pieces)
             if not ph.pad:                   # the extrema of V are panel edges too
                 cuts = turning_points(ph) if ph.cuts is None else ph.cuts
@@ -251,9 +255,13 @@ class Powered:
             sig = np.linspace(-1.0, top, m + 1)
             if cols["t"]:
                 sig = sig[1:]
-            cols["t"].append(self._at(sig, k, "dtds"))
-            cols["V"].append(self._at(sig, k, "dVds"))
-            cols["X"].append(self._at(sig, k, "dXds"))
+            # one set of interpolation rows for the three running integrals
+            p, s = self._locate(sig, k)
+            rows = self.grid.running(s)
+            for key, start, density in (("t", self.t_start, self.dtds),
+                                        ("V", self.V_start, self.dVds),
+                                        ("X", self.X_start, self.dXds)):
+                cols[key].append(start[0, p] + np.einsum("ij,ij->i", rows, density[0, p]))
             cols["q"].append(self.phases[k].base(sig[None, :])[0][0])
             cols["phase"].append(np.full(len(sig), k))
         out = {key: np.concatenate(value) for key, value in cols.items()}
@@ -266,6 +274,13 @@ class Powered:
 
     def _at(self, sigma, phase, density):
         """Running t, V or X (by its density's name) of the first row at base σ of a phase."""
+        p, s = self._locate(sigma, phase)
+        start = {"dtds": self.t_start, "dVds": self.V_start, "dXds": self.X_start}[density]
+        dens = getattr(self, density)[0, p]
+        return start[0, p] + running_integral_at(dens, s, self.grid)
+
+    def _locate(self, sigma, phase):
+        """The panels (of the first row) holding base σ of a phase, and σ in them."""
         sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
         idx = np.nonzero(self.owner == phase)[0]
         lo, hi = self.lo[0, idx], self.hi[0, idx]
@@ -279,6 +294,4 @@ class Powered:
         p = idx[j]
         width = np.where(hi[j] > lo[j], hi[j] - lo[j], 1.0)
         s = np.clip(2 * (sigma - lo[j]) / width - 1, -1.0, 1.0)
-        start = {"dtds": self.t_start, "dVds": self.V_start, "dXds": self.X_start}[density]
-        dens = getattr(self, density)[0, p]
-        return start[0, p] + running_integral_at(dens, s, self.grid)
+        return p, s

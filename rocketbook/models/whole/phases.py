@@ -67,7 +67,6 @@ class WaterPhase:
                                               "velocity_coefficient", "k", "sin0", "g")}
         finite = np.isfinite(r["x_e"])[:, None, None]
         m = e["dry_total"] + e["rho"] * e["bottle_area"] * (e["length"] - x)
-        P = np.maximum(wj.air_pressure(e["P_w0"], e["x0"], x, e["gamma"]), e["p_atm"])
         # the paper's surface speed, rounding-free near the stop (into vacuum the plain
         # one: the jet never stops), times C_v
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -82,6 +81,9 @@ class WaterPhase:
         u2 = (xdot * e["bottle_area"] / e["nozzle_area"])**2
         head = r["inertial_head"][:, None, None]
         if head.any():
+            # the pressure (2-3) only here: nothing else of a rate needs it (the sampled
+            # flight takes it from gas())
+            P = np.maximum(wj.air_pressure(e["P_w0"], e["x0"], x, e["gamma"]), e["p_atm"])
             Cv = e["velocity_coefficient"]
             D = 0.0 if V is None else sign * e["k"] * V * V
             fly = rj.jet_speed_squared_in_flight(Cv, D, e["length"], m, P, e["p_atm"],
@@ -95,7 +97,7 @@ class WaterPhase:
         thrust = e["rho"] * e["nozzle_area"] * u2
         with np.errstate(divide="ignore", invalid="ignore"):
             t_sig = np.where(jac != 0, jac / xdot, 0.0)
-        return t_sig, thrust, m, dict(x=x, P=P, u=np.sqrt(u2))
+        return t_sig, thrust, m, dict(x=x, u=np.sqrt(u2))
 
     def depends_on_speed(self, r):
         return bool(r["inertial_head"].any())
