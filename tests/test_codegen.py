@@ -58,13 +58,38 @@ def test_render_does_not_depend_on_hash_seed():
     assert len(outs) == 1
 
 
+def test_signatures_are_keyword_only():
+    src = demo().render()
+    assert "def exhaust_velocity(*, P, P_A, rho):" in src
+    assert "def air_pressure(*, P, x_0, x, gamma):" in src
+    ns = {}
+    exec(src, ns)
+    assert np.isclose(ns["exhaust_velocity"](rho=1000.0, P_A=1e5, P=2e5), np.sqrt(200.0))
+    with pytest.raises(TypeError):
+        ns["exhaust_velocity"](2e5, 1e5, 1000.0)       # positional: refused
+    assert "def c():" in codegen.module("m", source="s").add("c", sp.Integer(3), args=()).render()
+
+
+def test_every_generated_function_is_keyword_only():
+    import inspect
+    gen = REPO / "rocketbook" / "generated"
+    names = sorted(p.stem for p in gen.glob("*.py")
+                   if p.name != "__init__.py" and not p.stem.endswith("_sympy"))
+    assert names
+    for name in names:
+        mod = importlib.import_module(f"rocketbook.generated.{name}")
+        for fname in mod.__all__:
+            kinds = {p.kind for p in inspect.signature(getattr(mod, fname)).parameters.values()}
+            assert kinds <= {inspect.Parameter.KEYWORD_ONLY}, (name, fname, kinds)
+
+
 def test_cse_names_cannot_clash_with_arguments():
     e = sp.sqrt(x0 * x + 1) + x0 * x
     src = codegen.module("m", source="s").add("f", e, args=(x, x0)).render()
     assert "_c0 = " in src
     ns = {}
     exec(src, ns)
-    assert np.isclose(ns["f"](2.0, 3.0), np.sqrt(7.0) + 6.0)
+    assert np.isclose(ns["f"](x=2.0, x_0=3.0), np.sqrt(7.0) + 6.0)
 
 
 def test_refuses_free_symbols_that_are_not_arguments():
@@ -121,7 +146,8 @@ def test_verify_catches_a_wrong_generated_file(gendir):
 
 def test_generated_functions_broadcast():
     from rocketbook.generated import water_jet
-    v = water_jet.exhaust_velocity(np.array([[2e5], [3e5], [4e5]]), np.array([1e5, 0.5e5]), 1000.0)
+    v = water_jet.exhaust_velocity(P=np.array([[2e5], [3e5], [4e5]]), P_A=np.array([1e5, 0.5e5]),
+                                   rho=1000.0)
     assert v.shape == (3, 2)
     assert np.isclose(v[0, 0], np.sqrt(200.0))
 
@@ -179,7 +205,7 @@ def test_rounding_safe_functions_are_printed_with_numpy(gendir):
     assert "numpy.expm1(" in src and "numpy.log1p(" in src
     ns = {}
     exec(src, ns)
-    assert ns["f"](1e-20, 1.4) == pytest.approx(1.4e-20, rel=1e-15)   # no cancellation
+    assert ns["f"](x=1e-20, gamma=1.4) == pytest.approx(1.4e-20, rel=1e-15)   # no cancellation
     m.emit(mode="write")
     assert codegen.load("m1")["f"] == expm1(log1p(x) * gamma)
 

@@ -35,7 +35,7 @@ def test_defaults_are_the_papers_program():
     assert r.consistent_energy is False and r.pressure_thrust is False
     # C_V = R/(γ-1) is the program's CV = 8.31*5/2 at γ = 1.4
     from rocketbook.generated import compressible_bernoulli as cb
-    assert cb.heat_capacity_v(8.31, 1.4) == pytest.approx(8.31 * 5 / 2, rel=1e-14)
+    assert cb.heat_capacity_v(R=8.31, gamma=1.4) == pytest.approx(8.31 * 5 / 2, rel=1e-14)
 
 
 # --- accuracy against an independent time-stepping solution ---------------------------------
@@ -173,30 +173,30 @@ def test_critical_ratios_from_a_numerical_nozzle(g):
                           method="bounded", options={"xatol": 1e-12})
     T_star = res.x
     P_star, rho_star, v_star = state(T_star)
-    assert gj.critical_temperature_ratio(g) == pytest.approx(T_star / T0, rel=1e-8)
-    assert gj.critical_pressure_ratio(g) == pytest.approx(P_star / P0, rel=1e-7)
-    assert gj.critical_density_ratio(g) == pytest.approx(rho_star / rho0, rel=1e-7)
+    assert gj.critical_temperature_ratio(gamma=g) == pytest.approx(T_star / T0, rel=1e-8)
+    assert gj.critical_pressure_ratio(gamma=g) == pytest.approx(P_star / P0, rel=1e-7)
+    assert gj.critical_density_ratio(gamma=g) == pytest.approx(rho_star / rho0, rel=1e-7)
     # there the speed is the local sound speed, √(γ P*/ρ*)
     assert v_star == pytest.approx(np.sqrt(g * P_star / rho_star), rel=1e-7)
-    assert gj.choking_pressure(1e5, g) == pytest.approx(1e5 * P0 / P_star, rel=1e-7)
+    assert gj.choking_pressure(P_A=1e5, gamma=g) == pytest.approx(1e5 * P0 / P_star, rel=1e-7)
 
 
 def test_critical_ratios_are_the_papers_numbers():
     """§6: 0.833, 0.528, 0.634 and 1.89 atm for air (the paper's rounding)."""
-    for key, value in (("critical_temperature_ratio", gj.critical_temperature_ratio(1.4)),
-                       ("critical_pressure_ratio", gj.critical_pressure_ratio(1.4)),
-                       ("critical_density_ratio", gj.critical_density_ratio(1.4)),
-                       ("choking_threshold", gj.choking_pressure(1e5, 1.4))):
+    for key, value in (("critical_temperature_ratio", gj.critical_temperature_ratio(gamma=1.4)),
+                       ("critical_pressure_ratio", gj.critical_pressure_ratio(gamma=1.4)),
+                       ("critical_density_ratio", gj.critical_density_ratio(gamma=1.4)),
+                       ("choking_threshold", gj.choking_pressure(P_A=1e5, gamma=1.4))):
         assert READ[key].agrees(float(value)), key
 
 
 def test_exit_is_continuous_at_the_switch_and_choked_only_above_it(flight):
-    P_sw = float(gj.choking_pressure(1e5, 1.4))
+    P_sw = float(gj.choking_pressure(P_A=1e5, gamma=1.4))
     rho = 2.0
-    assert gj.exit_velocity_subsonic(P_sw, 1e5, 1.4, rho) == pytest.approx(
-        gj.exit_velocity_choked(P_sw, 1.4, rho), rel=1e-12)
-    assert gj.exit_density_subsonic(P_sw, 1e5, 1.4, rho) == pytest.approx(
-        gj.exit_density_choked(1.4, rho), rel=1e-12)
+    assert gj.exit_velocity_subsonic(P=P_sw, P_A=1e5, gamma=1.4, rho=rho) == pytest.approx(
+        gj.exit_velocity_choked(P=P_sw, gamma=1.4, rho=rho), rel=1e-12)
+    assert gj.exit_density_subsonic(P=P_sw, P_A=1e5, gamma=1.4, rho=rho) == pytest.approx(
+        gj.exit_density_choked(gamma=1.4, rho=rho), rel=1e-12)
     ch = flight.choked
     assert ch[0] and not ch[-1] and np.all(np.diff(ch.astype(int)) <= 0)   # one switch
     assert np.all(flight.pressure[ch] >= P_sw * (1 - 1e-12))
@@ -216,8 +216,10 @@ def test_pressure_is_the_closed_form_function_of_density(consistent):
     rho0 = r.rho0
     t = np.linspace(0, ref["choke_t"], 50)
     rho, P = np.exp(choked_sol.sol(t)[:2])           # the reference steps ln ρ, ln P
-    closed = (gf.blowdown_pressure_choked_consistent(r.p0, r.gamma, rho, rho0) if consistent
-              else gf.blowdown_pressure_choked(r.p0, r.p_atm, r.gamma, rho, rho0))
+    closed = (gf.blowdown_pressure_choked_consistent(P_0=r.p0, gamma=r.gamma, rho=rho,
+                                                     rho_0=rho0) if consistent
+              else gf.blowdown_pressure_choked(P_0=r.p0, P_A=r.p_atm, gamma=r.gamma, rho=rho,
+                                               rho_0=rho0))
     assert np.allclose(P, closed, rtol=1e-10)
     # subsonic: isentropic from the switch on
     t2 = np.linspace(ref["choke_t"], sub_sol.t[-1], 50)

@@ -104,7 +104,7 @@ def test_typo_of_6_3_contradicts_the_stated_ratio():
     from rocketbook.generated import gas_jet as gj
     g = sp.Rational(7, 5)
     printed = float((2 / (g + 1)) ** (g * (g - 1)))          # the paper's misprinted (6-3)
-    correct = float(gj.critical_density_ratio(1.4))         # chapter 4's derivation
+    correct = float(gj.critical_density_ratio(gamma=1.4))         # chapter 4's derivation
     reading = paper.GAS_READINGS["critical_density_ratio"]
     assert reading.agrees(correct) and not reading.agrees(printed)
 

@@ -70,7 +70,7 @@ def test_a_broken_closed_form_fails_its_row(monkeypatch):
     assert next(r for r in good if r.check == "vacuum_jet").verdict == vv.AGREES
     real = water_jet.vacuum_burn_time
     monkeypatch.setattr(water_jet, "vacuum_burn_time",
-                        lambda *a: real(*a) * (1 + 1e-6))
+                        lambda **k: real(**k) * (1 + 1e-6))
     broken = vv.evaluate(groups=["closed-forms"])
     row = next(r for r in broken if r.check == "vacuum_jet")
     assert row.verdict == vv.UNEXPLAINED
@@ -103,7 +103,7 @@ def test_a_reading_explanation_needs_its_computation(monkeypatch):
     from rocketbook.generated import water_jet
 
     real = water_jet.air_pressure
-    monkeypatch.setattr(water_jet, "air_pressure", lambda *a: real(*a) * 1.01)
+    monkeypatch.setattr(water_jet, "air_pressure", lambda **k: real(**k) * 1.01)
     rows = {r.compared.split(" (")[0]: r for r in vv.water_readings()}
     assert rows["pressure end"].verdict == vv.UNEXPLAINED
 

@@ -76,10 +76,11 @@ def test_energy_rates_are_the_work_on_the_water(paper_flight):
 def test_vacuum_closed_form():
     r = rb.WaterRocket(p_atm=0.0)
     f = r.fly()
-    tb = wj.vacuum_burn_time(r.length, r.p0, r.nozzle_area, r.bottle_area, r.gamma, r.rho, r.x0)
+    tb = wj.vacuum_burn_time(L=r.length, P_0=r.p0, S=r.nozzle_area, S_1=r.bottle_area,
+                             gamma=r.gamma, rho=r.rho, x_0=r.x0)
     assert f.burnout.t == pytest.approx(tb, rel=1e-12)
-    x_closed = wj.vacuum_surface_position(r.p0, r.nozzle_area, r.bottle_area, r.gamma, r.rho,
-                                          f.t, r.x0)
+    x_closed = wj.vacuum_surface_position(P_0=r.p0, S=r.nozzle_area, S_1=r.bottle_area,
+                                          gamma=r.gamma, rho=r.rho, t=f.t, x_0=r.x0)
     assert np.allclose(f.water_position, x_closed, rtol=1e-11, atol=0)
 
 
@@ -89,7 +90,8 @@ def test_energy_conservation_along_the_flight():
         r = rb.WaterRocket(**kw)
         f = r.fly(samples=4001)
         work = simpson(f.kinetic_power + f.work_power, x=f.t)   # ∫ P S v dt
-        U = wj.air_internal_energy(f.pressure, r.bottle_area, r.gamma, f.water_position)
+        U = wj.air_internal_energy(P=f.pressure, S_1=r.bottle_area, gamma=r.gamma,
+                                   x=f.water_position)
         assert work == pytest.approx(U[0] - U[-1], rel=1e-7), kw
         # and P S v = -dU/dt pointwise: P S v = K + W
         assert np.allclose(f.pressure * r.nozzle_area * f.exhaust_velocity,
@@ -154,7 +156,7 @@ def test_sweep_agrees_with_a_much_finer_fixed_rule():
 
 def test_jet_stops_with_water_on_board():
     r = rb.WaterRocket(fill=0.6)
-    x_e = float(wj.jet_stop_position(r.p0, r.p_atm, r.gamma, r.x0))
+    x_e = float(wj.jet_stop_position(P_0=r.p0, P_A=r.p_atm, gamma=r.gamma, x_0=r.x0))
     assert x_e < r.length
     f = r.fly()
     assert f.water_position[-1] == pytest.approx(x_e, rel=1e-12)
@@ -186,8 +188,10 @@ def test_lift_off_after_waiting_on_the_pad():
     # Vacuum, nearly isothermal air, much water: the thrust starts below the weight, but the
     # mass falls faster than the pressure, so the rocket lifts off during the burn.
     r = rb.WaterRocket(p0=3.0e4, p_atm=0.0, fill=0.97, gamma=1.02, length=2.0, dry_mass=0.01)
-    a = lambda x: wf.acceleration(r.length, r.dry_mass, wj.air_pressure(r.p0, r.x0, x, r.gamma),
-                                  r.p_atm, r.nozzle_area, r.bottle_area, r.g, r.rho, x)
+    a = lambda x: wf.acceleration(L=r.length, M_0=r.dry_mass,
+                                  P=wj.air_pressure(P_0=r.p0, x_0=r.x0, x=x, gamma=r.gamma),
+                                  P_A=r.p_atm, S=r.nozzle_area, S_1=r.bottle_area, g=r.g,
+                                  rho=r.rho, x=x)
     assert a(r.x0) < 0 < a(r.length * 0.999)
     f = r.fly()
     assert f.liftoff is not None and f.liftoff.t > 0

@@ -119,7 +119,8 @@ def test_launch_tube_exit_speed_is_the_adiabatic_work():
     ref = whole_flight_solve_ivp(r, rtol=1e-13)
     q = whole.prepare(single(r))
     M = float(q["dry_mass"][0] + r.rho * r.bottle_area * r.length * r.fill)
-    W = real_jet.tube_work(1.2e-4, 0.1, r.p0, r.p_atm, r.bottle_area, r.gamma, r.x0)
+    W = real_jet.tube_work(A_t=1.2e-4, L_t=0.1, P_0=r.p0, P_A=r.p_atm, S_1=r.bottle_area,
+                           gamma=r.gamma, x_0=r.x0)
     speed = math.sqrt(2 * (W - M * r.g * 0.1) / M)
     assert ref["tube_exit_speed"] == pytest.approx(speed, rel=1e-10)
     f = r.fly()

@@ -8,7 +8,7 @@ import numpy
 __all__ = ['bernoulli_constant', 'enthalpy_per_mass', 'gas_density', 'gas_temperature', 'heat_capacity_p', 'heat_capacity_v', 'internal_energy_per_mass', 'sound_speed']
 
 
-def bernoulli_constant(P, gamma, rho, v):
+def bernoulli_constant(*, P, gamma, rho, v):
     r"""The quantity constant along a steady stream tube of an ideal gas.
 
     Paper eq. (4-2).
@@ -17,12 +17,12 @@ def bernoulli_constant(P, gamma, rho, v):
 
         \frac{v^2}{2} + \frac{\gamma}{\gamma-1}\frac{P}{\rho} = \frac{P \gamma}{\rho \left(\gamma - 1\right)} + \frac{v^{2}}{2}
 
-    Arguments (SI units): P, gamma, rho, v.
+    Arguments (SI units, keyword-only): P, gamma, rho, v.
     """
     return P*gamma/(rho*(gamma - 1)) + (1/2)*v**2
 
 
-def enthalpy_per_mass(P, gamma, rho):
+def enthalpy_per_mass(*, P, gamma, rho):
     r"""Enthalpy per unit mass, E + P/rho.
 
     Paper eq. (4-2).
@@ -31,12 +31,12 @@ def enthalpy_per_mass(P, gamma, rho):
 
         E + \frac{P}{\rho} = \frac{P \gamma}{\rho \left(\gamma - 1\right)}
 
-    Arguments (SI units): P, gamma, rho.
+    Arguments (SI units, keyword-only): P, gamma, rho.
     """
     return P*gamma/(rho*(gamma - 1))
 
 
-def gas_density(P, R, T, m_0):
+def gas_density(*, P, R, T, m_0):
     r"""Density from the ideal-gas law m0 P = rho R T.
 
     Paper eq. (5-4).
@@ -45,12 +45,12 @@ def gas_density(P, R, T, m_0):
 
         \rho = \frac{P m_{0}}{R T}
 
-    Arguments (SI units): P, R, T, m_0.
+    Arguments (SI units, keyword-only): P, R, T, m_0.
     """
     return P*m_0/(R*T)
 
 
-def gas_temperature(P, R, m_0, rho):
+def gas_temperature(*, P, R, m_0, rho):
     r"""Temperature from the ideal-gas law m0 P = rho R T.
 
     Paper eq. (5-4).
@@ -59,12 +59,12 @@ def gas_temperature(P, R, m_0, rho):
 
         T = \frac{P m_{0}}{R \rho}
 
-    Arguments (SI units): P, R, m_0, rho.
+    Arguments (SI units, keyword-only): P, R, m_0, rho.
     """
     return P*m_0/(R*rho)
 
 
-def heat_capacity_p(R, gamma):
+def heat_capacity_p(*, R, gamma):
     r"""Molar heat capacity at constant pressure.
 
     Paper eq. (§4, Mayer).
@@ -73,12 +73,12 @@ def heat_capacity_p(R, gamma):
 
         C_P = \frac{R \gamma}{\gamma - 1}
 
-    Arguments (SI units): R, gamma.
+    Arguments (SI units, keyword-only): R, gamma.
     """
     return R*gamma/(gamma - 1)
 
 
-def heat_capacity_v(R, gamma):
+def heat_capacity_v(*, R, gamma):
     r"""Molar heat capacity at constant volume, from C_P - C_V = R and gamma = C_P/C_V.
 
     Paper eq. (§4, Mayer).
@@ -87,12 +87,12 @@ def heat_capacity_v(R, gamma):
 
         C_V = \frac{R}{\gamma - 1}
 
-    Arguments (SI units): R, gamma.
+    Arguments (SI units, keyword-only): R, gamma.
     """
     return R/(gamma - 1)
 
 
-def internal_energy_per_mass(P, gamma, rho):
+def internal_energy_per_mass(*, P, gamma, rho):
     r"""Internal energy per unit mass of an ideal gas, P/(rho (gamma - 1)).
 
     Paper eq. (§4).
@@ -101,12 +101,12 @@ def internal_energy_per_mass(P, gamma, rho):
 
         E = \frac{P}{\rho \left(\gamma - 1\right)}
 
-    Arguments (SI units): P, gamma, rho.
+    Arguments (SI units, keyword-only): P, gamma, rho.
     """
     return P/(rho*(gamma - 1))
 
 
-def sound_speed(P, gamma, rho):
+def sound_speed(*, P, gamma, rho):
     r"""Speed of sound sqrt(gamma P / rho).
 
     Paper eq. (4-2).
@@ -115,6 +115,6 @@ def sound_speed(P, gamma, rho):
 
         c = \frac{\sqrt{P} \sqrt{\gamma}}{\sqrt{\rho}}
 
-    Arguments (SI units): P, gamma, rho.
+    Arguments (SI units, keyword-only): P, gamma, rho.
     """
     return numpy.sqrt(P)*numpy.sqrt(gamma)/numpy.sqrt(rho)

@@ -8,7 +8,7 @@ import numpy
 __all__ = ['high_pass_decay', 'high_pass_gain']
 
 
-def high_pass_decay(Delta_t, tau):
+def high_pass_decay(*, Delta_t, tau):
     r"""Factor by which the reading relaxes over one sample step.
 
     Paper eq. (stand).
@@ -17,12 +17,12 @@ def high_pass_decay(Delta_t, tau):
 
         \operatorname{high_pass_decay} = e^{- \frac{\Delta_{t}}{\tau}}
 
-    Arguments (SI units): Delta_t, tau.
+    Arguments (SI units, keyword-only): Delta_t, tau.
     """
     return numpy.exp(-Delta_t/tau)
 
 
-def high_pass_gain(Delta_t, tau):
+def high_pass_gain(*, Delta_t, tau):
     r"""Reading gained per newton of force change over one step, the force linear within the step.
 
     Paper eq. (stand).
@@ -31,6 +31,6 @@ def high_pass_gain(Delta_t, tau):
 
         \operatorname{high_pass_gain} = - \frac{\tau \operatorname{expm}_{1}{\left(- \frac{\Delta_{t}}{\tau} \right)}}{\Delta_{t}}
 
-    Arguments (SI units): Delta_t, tau.
+    Arguments (SI units, keyword-only): Delta_t, tau.
     """
     return -tau*numpy.expm1(-Delta_t/tau)/Delta_t

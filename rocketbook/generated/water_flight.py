@@ -8,7 +8,7 @@ import numpy
 __all__ = ['acceleration', 'rocket_mass', 'thrust']
 
 
-def acceleration(L, M_0, P, P_A, S, S_1, g, rho, x):
+def acceleration(*, L, M_0, P, P_A, S, S_1, g, rho, x):
     r"""Upward acceleration of the rocket while the jet runs.
 
     Paper eq. (3-1′).
@@ -17,12 +17,12 @@ def acceleration(L, M_0, P, P_A, S, S_1, g, rho, x):
 
         \frac{dV}{dt} = \frac{2 S \left(P - P_{A}\right)}{M_{0} + S_{1} \rho \left(L - x\right)} - g
 
-    Arguments (SI units): L, M_0, P, P_A, S, S_1, g, rho, x.
+    Arguments (SI units, keyword-only): L, M_0, P, P_A, S, S_1, g, rho, x.
     """
     return 2*S*(P - P_A)/(M_0 + S_1*rho*(L - x)) - g
 
 
-def rocket_mass(L, M_0, S_1, rho, x):
+def rocket_mass(*, L, M_0, S_1, rho, x):
     r"""Mass of bottle plus the water still in it, at air-column length x.
 
     Paper eq. (3-2).
@@ -31,12 +31,12 @@ def rocket_mass(L, M_0, S_1, rho, x):
 
         M = M_{0} + S_{1} \rho \left(L - x\right)
 
-    Arguments (SI units): L, M_0, S_1, rho, x.
+    Arguments (SI units, keyword-only): L, M_0, S_1, rho, x.
     """
     return M_0 + S_1*rho*(L - x)
 
 
-def thrust(P, P_A, S):
+def thrust(*, P, P_A, S):
     r"""Thrust: momentum flux rho S v^2 of the jet, with v from (2-1).
 
     Paper eq. (3-1).
@@ -45,6 +45,6 @@ def thrust(P, P_A, S):
 
         \rho S v^2 = 2 S \left(P - P_{A}\right)
 
-    Arguments (SI units): P, P_A, S.
+    Arguments (SI units, keyword-only): P, P_A, S.
     """
     return 2*S*(P - P_A)

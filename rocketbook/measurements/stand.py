@@ -48,8 +48,8 @@ def high_pass(t, x, tau: float) -> np.ndarray:
     if np.isinf(tau):
         return x - x[0]
     dt = np.diff(t)
-    a = high_pass_decay(dt, tau)
-    drive = np.diff(x) * high_pass_gain(dt, tau)
+    a = high_pass_decay(Delta_t=dt, tau=tau)
+    drive = np.diff(x) * high_pass_gain(Delta_t=dt, tau=tau)
     y = np.empty_like(x)
     y[0] = 0.0
     for i in range(len(dt)):          # a short recursion (a few thousand samples)

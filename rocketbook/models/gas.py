@@ -134,7 +134,7 @@ class GasRocket(Model):
     def rho0(self) -> float:
         """Initial density of the vessel gas [kg/m^3]."""
         _, _, gf = _generated()
-        return float(gf.initial_density(self.p0, self.R, self.T0, self.molar_mass))
+        return float(gf.initial_density(P_0=self.p0, R=self.R, T_0=self.T0, m_0=self.molar_mass))
 
     def fly(self, samples: int = 401, nodes: int | None = None,
             tolerance: float | None = None) -> Flight:
@@ -193,24 +193,30 @@ def _state(r: _Rows, rho, choked, d=None):
     _, gj, gf = _generated()
     choked = np.broadcast_to(choked, np.broadcast_shapes(np.shape(choked), np.shape(rho)))
     with np.errstate(divide="ignore", invalid="ignore"):
-        P_ch = np.where(r.cons, gf.blowdown_pressure_choked_consistent(r.P0, r.gam, rho, r.rho0),
-                        gf.blowdown_pressure_choked(r.P0, r.PA, r.gam, rho, r.rho0))
-        P_sub = np.maximum(gf.blowdown_pressure_subsonic(r.P_c, r.gam, rho, r.rho_c), r.PA)
+        P_ch = np.where(r.cons, gf.blowdown_pressure_choked_consistent(P_0=r.P0, gamma=r.gam,
+                                                                       rho=rho, rho_0=r.rho0),
+                        gf.blowdown_pressure_choked(P_0=r.P0, P_A=r.PA, gamma=r.gam, rho=rho,
+                                                    rho_0=r.rho0))
+        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r.P_c, gamma=r.gam, rho=rho,
+                                                         rho_c=r.rho_c), r.PA)
         P = np.where(choked, P_ch, P_sub)
         d = np.maximum(rho - r.rho_b if d is None else d, 0.0)
-        v = np.where(choked, gj.exit_velocity_choked(P, r.gam, rho),
-                     gf.exit_velocity_near_burnout(P, r.gam, rho, r.rho_b, d))
-        rho_e = np.where(choked, gj.exit_density_choked(r.gam, rho),
-                         gj.exit_density_subsonic(P, r.PA, r.gam, rho))
-        T_e = np.where(choked, gj.exit_temperature_choked(P, r.R, r.gam, r.m0, rho),
-                       gj.exit_temperature_subsonic(P, r.PA, r.R, r.gam, r.m0, rho))
-    P_e = np.where(choked, gj.exit_pressure_choked(P, r.gam), r.PA)
+        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=r.gam, rho=rho),
+                     gf.exit_velocity_near_burnout(P=P, gamma=r.gam, rho=rho, rho_b=r.rho_b,
+                                                   d_b=d))
+        rho_e = np.where(choked, gj.exit_density_choked(gamma=r.gam, rho=rho),
+                         gj.exit_density_subsonic(P=P, P_A=r.PA, gamma=r.gam, rho=rho))
+        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=r.R, gamma=r.gam, m_0=r.m0,
+                                                          rho=rho),
+                       gj.exit_temperature_subsonic(P=P, P_A=r.PA, R=r.R, gamma=r.gam, m_0=r.m0,
+                                                    rho=rho))
+    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=r.gam), r.PA)
     v = np.where(np.isfinite(v), v, 0.0)
-    thrust = gf.momentum_thrust(r.S, rho_e, v) + np.where(
-        r.pth, gf.pressure_thrust(r.PA, P_e, r.S), 0.0)
+    thrust = gf.momentum_thrust(S=r.S, rho_e=rho_e, v=v) + np.where(
+        r.pth, gf.pressure_thrust(P_A=r.PA, P_e=P_e, S=r.S), 0.0)
     return dict(P=P, v=v, rho_e=rho_e, T_e=T_e, P_e=P_e, thrust=thrust,
-                rate=gj.density_rate(r.S, r.V0, rho_e, v),
-                accel=gf.acceleration(thrust, r.M0, r.V0, r.g, rho))
+                rate=gj.density_rate(S=r.S, V_0=r.V0, rho_e=rho_e, v=v),
+                accel=gf.acceleration(F=thrust, M_0=r.M0, V_0=r.V0, g=r.g, rho=rho))
 
 
 # --- the powered phase as phases over rho ---------------------------------------------------
@@ -283,23 +289,27 @@ def _vacuum_cut(p, rho0, rho_c, rho_b, P_c, vacuum):
     cons = p["consistent_energy"]
     # the jet never ends: cut the blowdown where the apex has surely passed,
     # t_cut = 1.05 J/(M0 g) (V(t) <= J/M0 - g t, J the total impulse, chapter 5)
-    J = np.where(cons, gf.vacuum_impulse_consistent(P0, p["volume"], gam, rho0),
-                 gf.vacuum_impulse(P0, p["volume"], gam, rho0))
+    J = np.where(cons, gf.vacuum_impulse_consistent(P_0=P0, V_0=p["volume"], gamma=gam,
+                                                    rho_0=rho0),
+                 gf.vacuum_impulse(P_0=P0, V_0=p["volume"], gamma=gam, rho_0=rho0))
     if np.any(p["pressure_thrust"] & vacuum):
         J = J * np.where(p["pressure_thrust"], 1 + 1 / gam, 1.0)   # chapter 5: 1 + 1/γ
     t_cut = 1.05 * J / (p["dry_mass"] * p["g"])
     with np.errstate(under="ignore"):
         rho_min = np.where(cons, gf.vacuum_density_consistent(
-            P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut),
-            gf.vacuum_density(P0, p["nozzle_area"], p["volume"], gam, rho0, t_cut))
+            P_0=P0, S=p["nozzle_area"], V_0=p["volume"], gamma=gam, rho_0=rho0, t=t_cut),
+            gf.vacuum_density(P_0=P0, S=p["nozzle_area"], V_0=p["volume"], gamma=gam, rho_0=rho0,
+                              t=t_cut))
     # ... or sooner, where what the jet has left to give is negligible: the blowdown
     # from any state is again a vacuum blowdown, so the impulse left at density ρ is
     # J(P(ρ), ρ) ∝ ρ^k (k = 1 + q, chapter 5), read off here at ρ0/e
     one_e = rho0 / np.e
-    P_e1 = np.where(cons, gf.blowdown_pressure_choked_consistent(P0, gam, one_e, rho0),
-                    gf.blowdown_pressure_choked(P0, PA, gam, one_e, rho0))
-    J_e1 = np.where(cons, gf.vacuum_impulse_consistent(P_e1, p["volume"], gam, one_e),
-                    gf.vacuum_impulse(P_e1, p["volume"], gam, one_e))
+    P_e1 = np.where(cons, gf.blowdown_pressure_choked_consistent(P_0=P0, gamma=gam, rho=one_e,
+                                                                 rho_0=rho0),
+                    gf.blowdown_pressure_choked(P_0=P0, P_A=PA, gamma=gam, rho=one_e, rho_0=rho0))
+    J_e1 = np.where(cons, gf.vacuum_impulse_consistent(P_0=P_e1, V_0=p["volume"], gamma=gam,
+                                                       rho_0=one_e),
+                    gf.vacuum_impulse(P_0=P_e1, V_0=p["volume"], gamma=gam, rho_0=one_e))
     k = np.log(J / np.where(vacuum, J_e1, 1.0))
     mass_ratio = 1 + rho0 * p["volume"] / p["dry_mass"]
     # left impulse / M0 below 1e-15 of the impulse over the start mass
@@ -316,17 +326,18 @@ def _prepare(p):
     _, gj, gf = _generated()
     P0, PA, gam = p["p0"], p["p_atm"], p["gamma"]
     cons = p["consistent_energy"]
-    rho0 = gf.initial_density(P0, p["R"], p["T0"], p["molar_mass"])
+    rho0 = gf.initial_density(P_0=P0, R=p["R"], T_0=p["T0"], m_0=p["molar_mass"])
     vacuum = PA == 0
-    P_sw = gj.choking_pressure(PA, gam)
+    P_sw = gj.choking_pressure(P_A=PA, gamma=gam)
     choked0 = P0 > P_sw
     with np.errstate(divide="ignore", invalid="ignore"):
-        rho_c = np.where(cons, gf.choke_end_density_consistent(P0, PA, gam, rho0),
-                         gf.choke_end_density(P0, PA, gam, rho0))
+        rho_c = np.where(cons, gf.choke_end_density_consistent(P_0=P0, P_A=PA, gamma=gam,
+                                                               rho_0=rho0),
+                         gf.choke_end_density(P_0=P0, P_A=PA, gamma=gam, rho_0=rho0))
     rho_c = np.where(choked0, rho_c, rho0)
     P_c = np.where(choked0, P_sw, P0)
     with np.errstate(divide="ignore", invalid="ignore"):
-        rho_b = gf.burnout_density(PA, P_c, gam, rho_c)
+        rho_b = gf.burnout_density(P_A=PA, P_c=P_c, gamma=gam, rho_c=rho_c)
     if vacuum.any():
         with np.errstate(invalid="ignore", divide="ignore", under="ignore"):
             # other rows of a batch are not in vacuum: their values here are not used
@@ -435,17 +446,19 @@ def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) ->
                     float(sol["burnout_velocity"]))
     apex = Event(float(sol["apex_t"]), float(sol["apex_height"]), 0.0)
     return Flight(
-        t=d["t"], pressure=P, temperature=cb.gas_temperature(P, r.R, r.molar_mass, d["q"]),
+        t=d["t"], pressure=P, temperature=cb.gas_temperature(P=P, R=r.R, m_0=r.molar_mass,
+                                                             rho=d["q"]),
         exhaust_velocity=st["v"], thrust=st["thrust"],
-        mass=gf.rocket_mass(r.dry_mass, r.volume, d["q"]),
+        mass=gf.rocket_mass(M_0=r.dry_mass, V_0=r.volume, rho=d["q"]),
         acceleration=np.where(on_pad, 0.0, st["accel"]), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
         liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
         rocket=r, method=method, error_estimate=estimate,
         density=d["q"], exit_density=st["rho_e"], exit_temperature=st["T_e"],
         exit_pressure=st["P_e"], choked=choked,
-        kinetic_power=gj.kinetic_power(r.nozzle_area, st["rho_e"], st["v"]),
-        work_power=gj.work_power(P_w, r.nozzle_area, st["v"]),
-        internal_energy_power=gj.internal_energy_power(r.R, r.nozzle_area, st["T_e"], r.gamma,
-                                                       r.molar_mass, st["rho_e"], st["v"]),
+        kinetic_power=gj.kinetic_power(S=r.nozzle_area, rho_e=st["rho_e"], v=st["v"]),
+        work_power=gj.work_power(P_w=P_w, S=r.nozzle_area, v=st["v"]),
+        internal_energy_power=gj.internal_energy_power(R=r.R, S=r.nozzle_area, T_e=st["T_e"],
+                                                       gamma=r.gamma, m_0=r.molar_mass,
+                                                       rho_e=st["rho_e"], v=st["v"]),
         notes=tuple(notes))

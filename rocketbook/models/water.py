@@ -125,7 +125,8 @@ def _prepare(p: dict) -> dict:
     vacuum = PA == 0
     with np.errstate(divide="ignore"):
         x_e = np.where(vacuum, np.inf,
-                       wj.jet_stop_position(P0, np.where(vacuum, 1.0, PA), gam, x0))
+                       wj.jet_stop_position(P_0=P0, P_A=np.where(vacuum, 1.0, PA), gamma=gam,
+                                            x_0=x0))
     x_end = np.minimum(x_e, L)
     # 1/M(x) has its pole where the rocket would have no mass left: just beyond x = L for a
     # light bottle (M0 << the water), the cause of slow convergence without grading
@@ -152,9 +153,9 @@ def _accel(q, idx, xs):
     wj, wf = _generated()
     r = _rows({k: q[k] for k in ("p0", "p_atm", "gamma", "length", "dry_mass", "nozzle_area",
                                  "bottle_area", "g", "rho", "x0")}, idx)
-    P = np.maximum(wj.air_pressure(r["p0"], r["x0"], xs, r["gamma"]), r["p_atm"])
-    return wf.acceleration(r["length"], r["dry_mass"], P, r["p_atm"], r["nozzle_area"],
-                           r["bottle_area"], r["g"], r["rho"], xs)
+    P = np.maximum(wj.air_pressure(P_0=r["p0"], x_0=r["x0"], x=xs, gamma=r["gamma"]), r["p_atm"])
+    return wf.acceleration(L=r["length"], M_0=r["dry_mass"], P=P, P_A=r["p_atm"],
+                           S=r["nozzle_area"], S_1=r["bottle_area"], g=r["g"], rho=r["rho"], x=xs)
 
 
 def _phase(q, idx, a, b, pad):
@@ -198,11 +199,13 @@ def _phase(q, idx, a, b, pad):
             else:
                 w = wa + (wb - wa) * (s + 1) / 2
                 d = np.where(use_w, w**2, np.maximum(x_e_all - xs, 0.0))
-            speed = wj.surface_speed_near_stop(r["p_atm"], r["nozzle_area"], r["bottle_area"],
-                                               r["gamma"], r["rho"], xs, d)
+            speed = wj.surface_speed_near_stop(P_A=r["p_atm"], S=r["nozzle_area"],
+                                               S_1=r["bottle_area"], gamma=r["gamma"],
+                                               rho=r["rho"], x=xs, d_e=d)
         if not all_finite:                   # into vacuum the jet never stops
-            plain = wj.surface_speed(r["p0"], r["p_atm"], r["nozzle_area"], r["bottle_area"],
-                                     r["gamma"], r["rho"], xs, r["x0"])
+            plain = wj.surface_speed(P_0=r["p0"], P_A=r["p_atm"], S=r["nozzle_area"],
+                                     S_1=r["bottle_area"], gamma=r["gamma"], rho=r["rho"], x=xs,
+                                     x_0=r["x0"])
             speed = plain if speed is None else np.where(finite, speed, plain)
         return speed, (None if pad else _accel(q, idx, xs))
 
@@ -296,13 +299,13 @@ def sample_flight(rocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     x0 = r.x0
     lifts = bool(sol["lifts"][0])
     liftoff_t = float(sol["liftoff_t"][0])
-    P = np.maximum(wj.air_pressure(r.p0, x0, x, r.gamma), r.p_atm)
-    v = wj.exhaust_velocity(P, r.p_atm, r.rho)
+    P = np.maximum(wj.air_pressure(P_0=r.p0, x_0=x0, x=x, gamma=r.gamma), r.p_atm)
+    v = wj.exhaust_velocity(P=P, P_A=r.p_atm, rho=r.rho)
     on_pad = d["phase"] == 0 if lifts else np.ones(x.shape, dtype=bool)
     if lifts:
         on_pad[np.argmax(d["phase"] == 1)] = False   # lift-off itself: the force is upward
-    a = wf.acceleration(r.length, r.dry_mass, P, r.p_atm, r.nozzle_area, r.bottle_area, r.g,
-                        r.rho, x)
+    a = wf.acceleration(L=r.length, M_0=r.dry_mass, P=P, P_A=r.p_atm, S=r.nozzle_area,
+                        S_1=r.bottle_area, g=r.g, rho=r.rho, x=x)
     notes = []
     x_end = float(sol["x_end"][0])
     if x_end < r.length:
@@ -315,11 +318,12 @@ def sample_flight(rocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     apex = Event(float(sol["apex_t"][0]), float(sol["apex_height"][0]), 0.0)
     method, estimate = method_text("x", pw, float(sol["error_estimate"][0]))
     return Flight(
-        t=d["t"], pressure=P, temperature=wj.air_temperature(r.T0, x0, x, r.gamma),
-        exhaust_velocity=v, thrust=wf.thrust(P, r.p_atm, r.nozzle_area),
-        mass=wf.rocket_mass(r.length, r.dry_mass, r.bottle_area, r.rho, x),
+        t=d["t"], pressure=P, temperature=wj.air_temperature(T_0=r.T0, x_0=x0, x=x, gamma=r.gamma),
+        exhaust_velocity=v, thrust=wf.thrust(P=P, P_A=r.p_atm, S=r.nozzle_area),
+        mass=wf.rocket_mass(L=r.length, M_0=r.dry_mass, S_1=r.bottle_area, rho=r.rho, x=x),
         acceleration=np.where(on_pad, 0.0, a), velocity=d["V"], height=d["X"],
         burnout=burnout, apex=apex, g=r.g,
         liftoff=Event(liftoff_t, 0.0, 0.0) if lifts else None,
-        rocket=r, method=method, error_estimate=estimate, water_position=x, kinetic_power=wj.kinetic_power(r.nozzle_area, r.rho, v),
-        work_power=wj.atmosphere_work_power(r.p_atm, r.nozzle_area, v), notes=tuple(notes))
+        rocket=r, method=method, error_estimate=estimate, water_position=x,
+        kinetic_power=wj.kinetic_power(S=r.nozzle_area, rho=r.rho, v=v),
+        work_power=wj.atmosphere_work_power(P_A=r.p_atm, S=r.nozzle_area, v=v), notes=tuple(notes))

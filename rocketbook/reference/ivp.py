@@ -46,30 +46,32 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
 
     r = rocket
     x0 = r.x0
-    x_e = np.inf if r.p_atm == 0 else float(wj.jet_stop_position(r.p0, r.p_atm, r.gamma, x0))
+    x_e = np.inf if r.p_atm == 0 else float(wj.jet_stop_position(P_0=r.p0, P_A=r.p_atm,
+                                                                 gamma=r.gamma, x_0=x0))
     x_end = min(x_e, r.length)
     stops = x_e <= r.length
 
     def pressure(x):
-        return max(float(wj.air_pressure(r.p0, x0, x, r.gamma)), r.p_atm)
+        return max(float(wj.air_pressure(P_0=r.p0, x_0=x0, x=x, gamma=r.gamma)), r.p_atm)
 
     def accel(x):
-        return float(wf.acceleration(r.length, r.dry_mass, pressure(x), r.p_atm,
-                                     r.nozzle_area, r.bottle_area, r.g, r.rho, x))
+        return float(wf.acceleration(L=r.length, M_0=r.dry_mass, P=pressure(x), P_A=r.p_atm,
+                                     S=r.nozzle_area, S_1=r.bottle_area, g=r.g, rho=r.rho, x=x))
 
     def speed(x, d=None):
         if d is not None:                     # near the stop: in terms of d = x_e - x
-            return float(wj.surface_speed_near_stop(r.p_atm, r.nozzle_area, r.bottle_area,
-                                                    r.gamma, r.rho, x, max(d, 0.0)))
+            return float(wj.surface_speed_near_stop(P_A=r.p_atm, S=r.nozzle_area,
+                                                    S_1=r.bottle_area, gamma=r.gamma, rho=r.rho,
+                                                    x=x, d_e=max(d, 0.0)))
         if not pressure(x) > r.p_atm:
             return 0.0
-        return float(wj.surface_speed(r.p0, r.p_atm, r.nozzle_area, r.bottle_area, r.gamma,
-                                      r.rho, x, x0))
+        return float(wj.surface_speed(P_0=r.p0, P_A=r.p_atm, S=r.nozzle_area, S_1=r.bottle_area,
+                                      gamma=r.gamma, rho=r.rho, x=x, x_0=x0))
 
     def power(x):                             # K + W, the energy the air gives away per second
-        v = float(wj.exhaust_velocity(pressure(x), r.p_atm, r.rho))
-        return float(wj.kinetic_power(r.nozzle_area, r.rho, v)
-                     + wj.atmosphere_work_power(r.p_atm, r.nozzle_area, v))
+        v = float(wj.exhaust_velocity(P=pressure(x), P_A=r.p_atm, rho=r.rho))
+        return float(wj.kinetic_power(S=r.nozzle_area, rho=r.rho, v=v)
+                     + wj.atmosphere_work_power(P_A=r.p_atm, S=r.nozzle_area, v=v))
 
     # Runge-Kutta stages of the last step reach beyond x = L: there the equations are
     # continued as they are (smooth up to the pole of 1/M at x_pole), not frozen at L, which
@@ -140,7 +142,7 @@ def water_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: st
     highest = max(tops, key=lambda e: e[1][2], default=None)
     if highest is not None and (Vb <= 0 or highest[1][2] > apex_h):   # an apex in the burn
         apex_t, apex_h = float(highest[0]), float(highest[1][2])
-    U = [float(wj.air_internal_energy(pressure(xx), r.bottle_area, r.gamma, xx))
+    U = [float(wj.air_internal_energy(P=pressure(xx), S_1=r.bottle_area, gamma=r.gamma, x=xx))
          for xx in (x0, xb)]
     out = dict(burnout_t=tb, burnout_velocity=float(Vb), burnout_height=float(Xb),
                apex_t=apex_t, apex_height=apex_h, nfev=sol.nfev, energy_out=float(Eb),
@@ -173,35 +175,38 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
 
     r = rocket
     PA, gam, S, V0 = r.p_atm, r.gamma, r.nozzle_area, r.volume
-    kP = float(gj.critical_pressure_ratio(gam))
-    rho0 = float(gf.initial_density(r.p0, r.R, r.T0, r.molar_mass))
+    kP = float(gj.critical_pressure_ratio(gamma=gam))
+    rho0 = float(gf.initial_density(P_0=r.p0, R=r.R, T_0=r.T0, m_0=r.molar_mass))
 
     # subsonic: the rates in terms of the excess pressure e = P - P_A (chapter 4), which the
     # state carries, so that they keep every digit as P -> P_A
     def exit_state(rho, P, choked, e):
         if choked:
-            v = float(gj.exit_velocity_choked(P, gam, rho))
-            return v, float(gj.exit_density_choked(gam, rho)), kP * P
+            v = float(gj.exit_velocity_choked(P=P, gamma=gam, rho=rho))
+            return v, float(gj.exit_density_choked(gamma=gam, rho=rho)), kP * P
         e = max(e, 0.0)
-        v = float(gj.exit_velocity_subsonic_excess(PA, gam, rho, e))
-        return v, float(gj.exit_density_subsonic(PA + e, PA, gam, rho)), PA
+        v = float(gj.exit_velocity_subsonic_excess(P_A=PA, gamma=gam, rho=rho, e_A=e))
+        return v, float(gj.exit_density_subsonic(P=PA + e, P_A=PA, gamma=gam, rho=rho)), PA
 
     def accel(rho, P, choked, e=None):
         v, rho_e, P_e = exit_state(rho, P, choked, e)
-        F = float(gf.momentum_thrust(S, rho_e, v))
+        F = float(gf.momentum_thrust(S=S, rho_e=rho_e, v=v))
         if r.pressure_thrust:
-            F += float(gf.pressure_thrust(PA, P_e, S))
-        return float(gf.acceleration(F, r.dry_mass, V0, r.g, rho))
+            F += float(gf.pressure_thrust(P_A=PA, P_e=P_e, S=S))
+        return float(gf.acceleration(F=F, M_0=r.dry_mass, V_0=V0, g=r.g, rho=rho))
 
     def rates(rho, P, choked, e=None):
         if choked:
-            drho = float(gj.density_rate_choked(P, S, V0, gam, rho))
-            dP = float(gj.pressure_rate_choked_consistent(P, S, V0, gam, rho) if r.consistent_energy
-                       else gj.pressure_rate_choked(P, PA, S, V0, gam, rho))
+            drho = float(gj.density_rate_choked(P=P, S=S, V_0=V0, gamma=gam, rho=rho))
+            dP = float(gj.pressure_rate_choked_consistent(P=P, S=S, V_0=V0, gamma=gam,
+                                                          rho=rho) if r.consistent_energy
+                       else gj.pressure_rate_choked(P=P, P_A=PA, S=S, V_0=V0, gamma=gam, rho=rho))
         else:
             e = max(e, 0.0)
-            drho = float(gj.density_rate_subsonic_excess(PA, S, V0, gam, rho, e))
-            dP = float(gj.pressure_rate_subsonic_excess(PA, S, V0, gam, rho, e))
+            drho = float(gj.density_rate_subsonic_excess(P_A=PA, S=S, V_0=V0, gamma=gam, rho=rho,
+                                                         e_A=e))
+            dP = float(gj.pressure_rate_subsonic_excess(P_A=PA, S=S, V_0=V0, gamma=gam, rho=rho,
+                                                        e_A=e))
         return drho, dP
 
     # The state is (ln ρ, ln P, V, X) while choked: the blowdown decays like an exponential,
@@ -253,7 +258,8 @@ def gas_solve_ivp(rocket, rtol: float = 1e-12, atol: float = 1e-16, method: str 
     boost = 1 + 1 / gam if r.pressure_thrust else 1.0
 
     def impulse_left(ln_rho, ln_P):
-        return boost * float(vac_impulse(np.exp(ln_P), V0, gam, np.exp(ln_rho)))
+        return boost * float(vac_impulse(P_0=np.exp(ln_P), V_0=V0, gamma=gam,
+                                         rho_0=np.exp(ln_rho)))
     J_start = impulse_left(np.log(rho0), np.log(r.p0))
     M_start = r.dry_mass + rho0 * V0
 

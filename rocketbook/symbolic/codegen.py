@@ -6,10 +6,10 @@ A deriving chapter collects the expressions it has proved and ends with::
         .add("exhaust_velocity", v_expr, args=(P, P_A, rho), eq="(2-1)", doc="...")
         .emit()
 
-``emit()`` renders deterministic source (functions sorted by name, common subexpressions
-eliminated, SymPy's NumPy printer, no timestamps or versions) and, by default, only *checks* it
-against the checked-in ``rocketbook/generated/<name>.py``: if they differ it raises
-:class:`DriftError` with a unified diff.  So executing a chapter (nbval, the book build) is the
+``emit()`` renders deterministic source (functions sorted by name, keyword-only parameters,
+common subexpressions eliminated, SymPy's NumPy printer, no timestamps or versions) and, by
+default, only *checks* it against the checked-in ``rocketbook/generated/<name>.py``: if they
+differ it raises :class:`DriftError` with a unified diff.  So executing a chapter (nbval, the book build) is the
 drift check.  With the environment variable ``ROCKETBOOK_CODEGEN=write`` (what ``make codegen``
 sets) it writes the file instead.
 
@@ -80,13 +80,14 @@ class Function:
         expr = self.expr.xreplace(plain)
         temps, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("_c"), optimizations=None)
         printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
-        lines = [f"def {self.name}({', '.join(names)}):"]
+        # keyword-only: a call names every argument, so two of them cannot be swapped
+        lines = [f"def {self.name}({', '.join(['*'] + names) if names else ''}):"]
         doc = [self.doc.strip() or self.name.replace("_", " ").capitalize() + "."]
         if self.eq:
             doc += ["", f"Paper eq. {self.eq}."]
         lhs = self.lhs or rf"\operatorname{{{self.name}}}"
         doc += ["", ".. math::", "", "    " + f"{lhs} = {sp.latex(self.expr)}"]
-        doc += ["", "Arguments (SI units): " + ", ".join(names) + "."]
+        doc += ["", "Arguments (SI units, keyword-only): " + ", ".join(names) + "."]
         text = "\n".join(("    " + d).rstrip() for d in doc)
         if '"""' in text or text.endswith("\\"):
             raise ValueError(f"{self.name}: docstring cannot be rendered safely")
@@ -118,7 +119,8 @@ class Module:
     kept: dict = field(default_factory=dict)
 
     def add(self, name, expr, args, eq=None, doc="", lhs=None):
-        """Add function ``name(*args)`` returning ``expr``.
+        """Add function ``name(*, <args>)`` returning ``expr``: keyword-only parameters named
+        by :func:`identifier`, in the order of ``args``.
 
         ``eq`` is the paper's equation number, e.g. ``"(2-1′)"``; ``lhs`` the LaTeX of the
         quantity the function returns (for its docstring).  Refuses free symbols that are not
@@ -283,7 +285,8 @@ class Module:
             if lacking:
                 raise ValueError(f"{name}: no samples for {lacking}")
             cols = [np.asarray(samples[a], dtype=float) for a in fn.args]
-            got = np.broadcast_to(getattr(mod, name)(*cols), cols[0].shape)
+            kwargs = {identifier(a): col for a, col in zip(fn.args, cols)}
+            got = np.broadcast_to(getattr(mod, name)(**kwargs), cols[0].shape)
             ref_fn = sp.lambdify(fn.args, fn.expr, modules="mpmath")
             with mpmath.workdps(30):
                 ref = np.array([_real_or_nan(ref_fn(*map(mpmath.mpf, map(float, p))))

@@ -129,10 +129,10 @@ def gas_values(flight, water_flight, apex_6atm: float, gamma: float = 1.4,
     f = flight
     choked = np.asarray(f.choked, dtype=bool)
     return {
-        "choking_threshold": float(gj.choking_pressure(p_atm, gamma)),
-        "critical_temperature_ratio": float(gj.critical_temperature_ratio(gamma)),
-        "critical_pressure_ratio": float(gj.critical_pressure_ratio(gamma)),
-        "critical_density_ratio": float(gj.critical_density_ratio(gamma)),
+        "choking_threshold": float(gj.choking_pressure(P_A=p_atm, gamma=gamma)),
+        "critical_temperature_ratio": float(gj.critical_temperature_ratio(gamma=gamma)),
+        "critical_pressure_ratio": float(gj.critical_pressure_ratio(gamma=gamma)),
+        "critical_density_ratio": float(gj.critical_density_ratio(gamma=gamma)),
         "burn_time": f.burnout.t,
         "exhaust_velocity_choked": f.exhaust_velocity[0],
         "thrust_start": f.thrust[0],

@@ -30,8 +30,8 @@ def terminal_speed(r, m):
     of the coast is the drag-free one to rounding."""
     drag = r["k"] > 0
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        vt = dr.terminal_speed(r["frontal_area"], np.where(drag, r["drag_coefficient"], 1.0),
-                               m, r["g"], np.where(drag, r["air_density"], 1.0))
+        vt = dr.terminal_speed(A=r["frontal_area"], C_D=np.where(drag, r["drag_coefficient"], 1.0),
+                               M=m, g=r["g"], rho_a=np.where(drag, r["air_density"], 1.0))
     drag &= vt < 1e100
     return drag, np.where(drag, vt, 1e100)
 
@@ -41,12 +41,12 @@ def vertical_coast(r, yb, m):
     g = r["g"]
     Vb, hb = yb[:, V_], yb[:, H_]
     drag, vts = terminal_speed(r, m)
-    t_up = np.where(drag, dr.time_to_apex(Vb, g, vts), Vb / g)
-    rise = np.where(drag, dr.rise_height(Vb, g, vts), Vb**2 / (2 * g))
+    t_up = np.where(drag, dr.time_to_apex(V_b=Vb, g=g, v_t=vts), Vb / g)
+    rise = np.where(drag, dr.rise_height(V_b=Vb, g=g, v_t=vts), Vb**2 / (2 * g))
     H = hb + rise
     Hs = np.maximum(H, 0.0)
-    t_down = np.where(drag, dr.fall_time(Hs, g, vts), np.sqrt(2 * Hs / g))
-    w = np.where(drag, dr.impact_speed(Hs, g, vts), np.sqrt(2 * g * Hs))
+    t_down = np.where(drag, dr.fall_time(H=Hs, g=g, v_t=vts), np.sqrt(2 * Hs / g))
+    w = np.where(drag, dr.impact_speed(H=Hs, g=g, v_t=vts), np.sqrt(2 * g * Hs))
     # the work of the drag on the way up and down, from the energy balance of chapter 9
     work = 0.5 * m * Vb**2 + m * g * hb - 0.5 * m * w**2
     return t_up, H, t_down, w, work
@@ -62,11 +62,11 @@ def vertical_fall(r, yb, m):
     wb, hb = -yb[:, V_], yb[:, H_]
     drag, vts = terminal_speed(r, m)
     with np.errstate(invalid="ignore", divide="ignore"):
-        t0 = np.where(drag, dr.fall_start_time(g, vts, wb), wb / g)
-        H0 = np.where(drag, dr.fallen_distance(g, t0, vts), wb**2 / (2 * g))
+        t0 = np.where(drag, dr.fall_start_time(g=g, v_t=vts, w_b=wb), wb / g)
+        H0 = np.where(drag, dr.fallen_distance(g=g, t=t0, v_t=vts), wb**2 / (2 * g))
         Hs = hb + H0
-        t_down = np.where(drag, dr.fall_time(Hs, g, vts), np.sqrt(2 * Hs / g)) - t0
-        w = np.where(drag, dr.impact_speed(Hs, g, vts), np.sqrt(2 * g * Hs))
+        t_down = np.where(drag, dr.fall_time(H=Hs, g=g, v_t=vts), np.sqrt(2 * Hs / g)) - t0
+        w = np.where(drag, dr.impact_speed(H=Hs, g=g, v_t=vts), np.sqrt(2 * g * Hs))
     # the drag's work from the energy balance of chapter 9, as in vertical_coast
     work = 0.5 * m * wb**2 + m * g * hb - 0.5 * m * w**2
     ok = (hb > 0) & (wb >= 0) & (~drag | (wb < vts)) & np.isfinite(t_down) & np.isfinite(w)
@@ -150,8 +150,8 @@ def heading_quadrature(r, yb, u0, vt, lo, hi, level, grid):
     edges = refine(graded_edges(left, right, pieces=2), level)     # (a NaN: no grading)
     sig, half = nodes(edges, grid)
     theta = lo[:, None, None] + (span / 2)[:, None, None] * (sig + 1)
-    u = dr.horizontal_speed(g[:, None, None], theta, yb[:, TH][:, None, None],
-                            u0[:, None, None], vt[:, None, None])
+    u = dr.horizontal_speed(g=g[:, None, None], theta=theta, theta_0=yb[:, TH][:, None, None],
+                            u_0=u0[:, None, None], v_t=vt[:, None, None])
     c = np.cos(theta)
     dt = u / (g[:, None, None] * c**2) * (span / 2)[:, None, None]
     G = np.stack([dt, u * dt, u * np.tan(theta) * dt,
@@ -179,8 +179,8 @@ def landing_guess(r, th_b, u0, vt, top, h_top, z, z_min, z_max, iterations=6):
         psi = -np.arcsinh(np.sqrt(z))
         half = (psi_top - psi) / 2
         pn = psi[:, None] + half[:, None] * (x + 1)
-        u = dr.horizontal_speed(g[:, None], np.arctan(np.sinh(pn)), th_b[:, None],
-                                u0[:, None], vt[:, None])
+        u = dr.horizontal_speed(g=g[:, None], theta=np.arctan(np.sinh(pn)), theta_0=th_b[:, None],
+                                u_0=u0[:, None], v_t=vt[:, None])
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             dh = (u**2 * np.sinh(pn) * np.cosh(pn) / g[:, None]) @ w * half
             z = z + 2 * g * (h_top + dh) / u[:, -1]**2
@@ -209,7 +209,8 @@ def slanted_coast(r, yb, m, level, grid, iterations=60):
     apex[:, H_] = yb[:, H_] + np.where(rising, up[:, 2], 0.0)
     apex[:, WD] = yb[:, WD] + np.where(rising, up[:, 3], 0.0)
     apex[:, TH] = 0.0
-    apex[:, V_] = dr.horizontal_speed(g, np.where(rising, zero, th_b), th_b, u0, vt)
+    apex[:, V_] = dr.horizontal_speed(g=g, theta=np.where(rising, zero, th_b), theta_0=th_b,
+                                      u_0=u0, v_t=vt)
     apex[:, S_] = np.nan
     # the descent: from the top of the coast (the apex, or burnout if already falling)
     top = np.minimum(th_b, 0.0)
@@ -241,7 +242,7 @@ def slanted_coast(r, yb, m, level, grid, iterations=60):
         h = h_top + dq[:, 2]
         z_lo = np.where(h >= 0, np.maximum(z_lo, z), z_lo)
         z_hi = np.where(h < 0, np.minimum(z_hi, z), z_hi)
-        u = dr.horizontal_speed(g, th, th_b, u0, vt)
+        u = dr.horizontal_speed(g=g, theta=th, theta_0=th_b, u_0=u0, v_t=vt)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             step = 2 * g * h / u**2
         done = done | ~np.isfinite(step) | (np.abs(step) <= tol * z) | (

@@ -113,12 +113,14 @@ def prepare(q: dict) -> dict:
     tube = Lt > 0
     Lt_safe = np.where(tube, Lt, 0.0)      # no tube: the formulas give p0 and T0
     q["tube"] = tube
-    q["P_w0"] = np.where(tube, rj.tube_exit_pressure(At, Lt_safe, P0, S1, gam, x0), P0)
-    q["T_w0"] = np.where(tube, rj.tube_exit_temperature(At, Lt_safe, S1, q["T0"], gam, x0),
+    q["P_w0"] = np.where(tube, rj.tube_exit_pressure(A_t=At, L_t=Lt_safe, P_0=P0, S_1=S1,
+                                                     gamma=gam, x_0=x0), P0)
+    q["T_w0"] = np.where(tube, rj.tube_exit_temperature(A_t=At, L_t=Lt_safe, S_1=S1, T_0=q["T0"],
+                                                        gamma=gam, x_0=x0),
                          q["T0"])
     air_volume = np.where(tube, S1 * x0 - At * Lt, S1 * x0)
-    q["m_air"] = np.where(q["air_mass"], rj.air_mass(P0, q["R"], q["T0"], air_volume,
-                                                     q["molar_mass"]), 0.0)
+    q["m_air"] = np.where(q["air_mass"], rj.air_mass(P=P0, R=q["R"], T=q["T0"], V_0=air_volume,
+                                                     m_0=q["molar_mass"]), 0.0)
     q["k"] = 0.5 * q["air_density"] * q["drag_coefficient"] * q["frontal_area"]
     q["theta0"] = np.deg2rad(q["launch_angle"])
     q["vertical"] = q["launch_angle"] == 90
@@ -127,8 +129,9 @@ def prepare(q: dict) -> dict:
                          np.maximum(q["rail_length"], q["launch_tube_length"]))
     vacuum = PA == 0
     with np.errstate(divide="ignore"):
-        x_e = np.where(vacuum, np.inf, wj.jet_stop_position(q["P_w0"], np.where(vacuum, 1, PA),
-                                                            gam, x0))
+        x_e = np.where(vacuum, np.inf, wj.jet_stop_position(P_0=q["P_w0"],
+                                                            P_A=np.where(vacuum, 1, PA), gamma=gam,
+                                                            x_0=x0))
     q["x_e"] = x_e
     q["x_end"] = np.minimum(x_e, L)
     q["jet_stops"] = x_e < L
@@ -142,11 +145,12 @@ def prepare(q: dict) -> dict:
     # the air pulse: the bottle's air when the water is gone, its choke and end densities
     V_b = S1 * L
     q["V_b"] = V_b
-    q["P_1"] = ap.pulse_start_pressure(L, q["P_w0"], gam, x0)
-    q["T_1"] = ap.pulse_start_temperature(L, q["T_w0"], gam, x0)
-    q["rho_1"] = ap.pulse_start_density(L, q["P_w0"], q["R"], q["T_w0"], q["molar_mass"], x0)
+    q["P_1"] = ap.pulse_start_pressure(L=L, P_0=q["P_w0"], gamma=gam, x_0=x0)
+    q["T_1"] = ap.pulse_start_temperature(L=L, T_0=q["T_w0"], gamma=gam, x_0=x0)
+    q["rho_1"] = ap.pulse_start_density(L=L, P_0=q["P_w0"], R=q["R"], T_0=q["T_w0"],
+                                        m_0=q["molar_mass"], x_0=x0)
     PA_safe = np.where(vacuum, 1.0, PA)
-    P_ch = gj.choking_pressure(PA_safe, gam)
+    P_ch = gj.choking_pressure(P_A=PA_safe, gamma=gam)
     q["rho_c"] = q["rho_1"] * np.minimum(P_ch / q["P_1"], 1.0)**(1 / gam)
     q["rho_b"] = q["rho_1"] * np.minimum(PA_safe / q["P_1"], 1.0)**(1 / gam)
     return q

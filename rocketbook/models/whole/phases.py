@@ -71,10 +71,12 @@ class WaterPhase:
         # one: the jet never stops), times C_v
         with np.errstate(invalid="ignore", divide="ignore"):
             near = None if not finite.any() else wj.surface_speed_near_stop(
-                e["p_atm"], e["nozzle_area"], e["bottle_area"], e["gamma"], e["rho"], x, d)
+                P_A=e["p_atm"], S=e["nozzle_area"], S_1=e["bottle_area"], gamma=e["gamma"],
+                rho=e["rho"], x=x, d_e=d)
             plain = None if finite.all() else wj.surface_speed(
-                e["P_w0"], e["p_atm"], e["nozzle_area"], e["bottle_area"], e["gamma"],
-                e["rho"], x, e["x0"])
+                P_0=e["P_w0"], P_A=e["p_atm"], S=e["nozzle_area"], S_1=e["bottle_area"],
+                gamma=e["gamma"],
+                rho=e["rho"], x=x, x_0=e["x0"])
         speed = near if plain is None else plain if near is None else np.where(finite, near,
                                                                                  plain)
         xdot = e["velocity_coefficient"] * speed
@@ -83,13 +85,15 @@ class WaterPhase:
         if head.any():
             # the pressure (2-3) only here: nothing else of a rate needs it (the sampled
             # flight takes it from gas())
-            P = np.maximum(wj.air_pressure(e["P_w0"], e["x0"], x, e["gamma"]), e["p_atm"])
+            P = np.maximum(wj.air_pressure(P_0=e["P_w0"], x_0=e["x0"], x=x,
+                                           gamma=e["gamma"]), e["p_atm"])
             Cv = e["velocity_coefficient"]
             D = 0.0 if V is None else sign * e["k"] * V * V
-            fly = rj.jet_speed_squared_in_flight(Cv, D, e["length"], m, P, e["p_atm"],
-                                                 e["nozzle_area"], e["rho"], x)
-            rest = rj.jet_speed_squared_at_rest(Cv, e["length"], P, e["p_atm"],
-                                                e["g"] * e["sin0"], e["rho"], x)
+            fly = rj.jet_speed_squared_in_flight(C_v=Cv, D=D, L=e["length"], M=m, P=P,
+                                                 P_A=e["p_atm"], S=e["nozzle_area"], rho=e["rho"],
+                                                 x=x)
+            rest = rj.jet_speed_squared_at_rest(C_v=Cv, L=e["length"], P=P, P_A=e["p_atm"],
+                                                f=e["g"] * e["sin0"], rho=e["rho"], x=x)
             on_pad = (np.zeros(x.shape, bool) if pad is None else pad[:, None, None])
             u2h = np.maximum(np.where(on_pad, rest, fly), 0.0)
             u2 = np.where(head, u2h, u2)
@@ -106,8 +110,9 @@ class WaterPhase:
         """Bottle pressure and temperature at x (rows, ...)."""
         e = {k: r[k].reshape((-1,) + (1,) * (x.ndim - 1)) for k in ("P_w0", "T_w0", "x0",
                                                                      "gamma", "p_atm")}
-        return (np.maximum(wj.air_pressure(e["P_w0"], e["x0"], x, e["gamma"]), e["p_atm"]),
-                wj.air_temperature(e["T_w0"], e["x0"], x, e["gamma"]))
+        return (np.maximum(wj.air_pressure(P_0=e["P_w0"], x_0=e["x0"], x=x,
+                                           gamma=e["gamma"]), e["p_atm"]),
+                wj.air_temperature(T_0=e["T_w0"], x_0=e["x0"], x=x, gamma=e["gamma"]))
 
 
 class AirPhase:
@@ -159,16 +164,19 @@ class AirPhase:
                                               "V_b", "dry_mass", "rho_b")}
         P = e["P_1"] * (rho / e["rho_1"])**e["gamma"]
         if self.choked:
-            rate = gj.density_rate_choked(P, e["nozzle_area"], e["V_b"], e["gamma"], rho)
-            thrust = ap.thrust_choked(P, e["p_atm"], e["nozzle_area"], e["gamma"])
-            u = gj.exit_velocity_choked(P, e["gamma"], rho)
+            rate = gj.density_rate_choked(P=P, S=e["nozzle_area"], V_0=e["V_b"], gamma=e["gamma"],
+                                          rho=rho)
+            thrust = ap.thrust_choked(P=P, P_A=e["p_atm"], S=e["nozzle_area"], gamma=e["gamma"])
+            u = gj.exit_velocity_choked(P=P, gamma=e["gamma"], rho=rho)
         else:
             # the excess pressure from d = ρ - ρ_b without rounding (isentrope through ρ_b)
             excess = e["p_atm"] * np.expm1(e["gamma"] * np.log1p(d / e["rho_b"]))
-            rate = gj.density_rate_subsonic_excess(e["p_atm"], e["nozzle_area"], e["V_b"],
-                                                   e["gamma"], rho, excess)
-            thrust = ap.thrust_subsonic(P, e["p_atm"], e["nozzle_area"], e["gamma"])
-            u = gj.exit_velocity_subsonic_excess(e["p_atm"], e["gamma"], rho, excess)
+            rate = gj.density_rate_subsonic_excess(P_A=e["p_atm"], S=e["nozzle_area"],
+                                                   V_0=e["V_b"], gamma=e["gamma"], rho=rho,
+                                                   e_A=excess)
+            thrust = ap.thrust_subsonic(P=P, P_A=e["p_atm"], S=e["nozzle_area"], gamma=e["gamma"])
+            u = gj.exit_velocity_subsonic_excess(P_A=e["p_atm"], gamma=e["gamma"], rho=rho,
+                                                 e_A=excess)
         m = e["dry_mass"] + np.where(r["air_mass"][:, None, None], rho * e["V_b"], 0.0)
         with np.errstate(divide="ignore", invalid="ignore"):
             t_sig = np.where(jac != 0, jac / rate, 0.0)
@@ -203,8 +211,8 @@ class TubePhase:
         e = {k: r[k][:, None, None] for k in ("launch_tube_area", "launch_tube_length", "p0",
                                               "bottle_area", "gamma", "x0", "p_atm")}
         Lt = np.where(e["launch_tube_length"] > 0, e["launch_tube_length"], 1.0)
-        P = rj.tube_pressure(e["launch_tube_area"], Lt, e["p0"], e["bottle_area"],
-                             e["gamma"], s, e["x0"])
-        return rj.tube_force(e["launch_tube_area"], P, e["p_atm"]), P
+        P = rj.tube_pressure(A_t=e["launch_tube_area"], L_t=Lt, P_0=e["p0"], S_1=e["bottle_area"],
+                             gamma=e["gamma"], s=s, x_0=e["x0"])
+        return rj.tube_force(A_t=e["launch_tube_area"], P=P, P_A=e["p_atm"]), P
 
 

@@ -74,7 +74,7 @@ def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
             start = r["bottle_area"][0] * r["x0"][0] - (r["launch_tube_area"][0]
                                                         * r["launch_tube_length"][0])
             vol = start + r["launch_tube_area"][0] * st[:, S_]
-            temp = wj.air_temperature(r["T0"][0], start, vol, r["gamma"][0])
+            temp = wj.air_temperature(T_0=r["T0"][0], x_0=start, x=vol, gamma=r["gamma"][0])
         else:
             phase = (WaterPhase(q) if seg["phase"] == "water"
                      else AirPhase(q, seg["phase"] == "air (choked)"))
@@ -177,10 +177,10 @@ def coast_path(q, sol):
 
         def _vertical_path(t, up, tu, td):
             if vt < 1e100:
-                h_up = b["height"] + dr.rising_height(b["velocity"], g, tu, vt)
-                v_up = dr.rising_velocity(b["velocity"], g, tu, vt)
-                h_dn = H - dr.fallen_distance(g, td, vt)
-                v_dn = -dr.falling_speed(g, td, vt)
+                h_up = b["height"] + dr.rising_height(V_b=b["velocity"], g=g, t=tu, v_t=vt)
+                v_up = dr.rising_velocity(V_b=b["velocity"], g=g, t=tu, v_t=vt)
+                h_dn = H - dr.fallen_distance(g=g, t=td, v_t=vt)
+                v_dn = -dr.falling_speed(g=g, t=td, v_t=vt)
             else:
                 h_up = b["height"] + b["velocity"] * tu - 0.5 * g * tu**2
                 v_up = b["velocity"] - g * tu

@@ -17,10 +17,10 @@ def vacuum_jet():
 
     r = rb.WaterRocket(p_atm=0.0)
     f = r.fly()
-    x = wj.vacuum_surface_position(r.p0, r.nozzle_area, r.bottle_area, r.gamma, r.rho, f.t,
-                                   r.x0)
-    tb = wj.vacuum_burn_time(r.length, r.p0, r.nozzle_area, r.bottle_area, r.gamma, r.rho,
-                             r.x0)
+    x = wj.vacuum_surface_position(P_0=r.p0, S=r.nozzle_area, S_1=r.bottle_area, gamma=r.gamma,
+                                   rho=r.rho, t=f.t, x_0=r.x0)
+    tb = wj.vacuum_burn_time(L=r.length, P_0=r.p0, S=r.nozzle_area, S_1=r.bottle_area,
+                             gamma=r.gamma, rho=r.rho, x_0=r.x0)
     e = max(np.max(np.abs(f.water_position - x) / x), relative_error(f.burnout.t, tb))
     return row("water jet into vacuum: x(t) and burn time vs the closed form",
                "relative 1e-10", f"{e:.0e}", within(e, 1e-10),
@@ -47,7 +47,8 @@ def choked_blowdown():
     r = rb.GasRocket(consistent_energy=True)
     f = r.fly()
     ch = np.asarray(f.choked, dtype=bool)
-    P = gfl.blowdown_pressure_choked_consistent(r.p0, r.gamma, f.density[ch], r.rho0)
+    P = gfl.blowdown_pressure_choked_consistent(P_0=r.p0, gamma=r.gamma, rho=f.density[ch],
+                                                rho_0=r.rho0)
     e = float(np.max(np.abs(f.pressure[ch] - P) / P))
     return row("consistent gas rocket, choked: P against the isentrope P0 (ρ/ρ0)^γ",
                "relative 1e-8", f"{e:.0e} over {int(ch.sum())} samples", within(e, 1e-8),
@@ -78,9 +79,9 @@ def air_pulse_is_the_gas_rocket():
     r = rb.WaterRocket(p0=4e5, fill=1 / 3, air_pulse=True)
     fa = r.fly(samples=2001)
     x0 = r.length * (1 - r.fill)
-    gas = rb.GasRocket(p0=pulse.pulse_start_pressure(r.length, r.p0, r.gamma, x0),
-                       p_atm=r.p_atm, T0=pulse.pulse_start_temperature(r.length, r.T0,
-                                                                       r.gamma, x0),
+    gas = rb.GasRocket(p0=pulse.pulse_start_pressure(L=r.length, P_0=r.p0, gamma=r.gamma, x_0=x0),
+                       p_atm=r.p_atm, T0=pulse.pulse_start_temperature(L=r.length, T_0=r.T0,
+                                                                       gamma=r.gamma, x_0=x0),
                        gamma=r.gamma, volume=r.bottle_area * r.length,
                        nozzle_area=r.nozzle_area, dry_mass=r.dry_mass,
                        consistent_energy=True, pressure_thrust=True)
@@ -107,13 +108,13 @@ def coast_closed_forms():
     f = r.fly()
     p = r.params()
     rho_air = p["p_atm"] * p["molar_mass"] / (p["R"] * p["T0"])
-    vt = drag.terminal_speed(p["bottle_area"], 0.5, f.mass[-1], p["g"], rho_air)
+    vt = drag.terminal_speed(A=p["bottle_area"], C_D=0.5, M=f.mass[-1], g=p["g"], rho_a=rho_air)
     b = f.burnout
-    H = b.height + drag.rise_height(b.velocity, p["g"], vt)
-    t_up = drag.time_to_apex(b.velocity, p["g"], vt)
+    H = b.height + drag.rise_height(V_b=b.velocity, g=p["g"], v_t=vt)
+    t_up = drag.time_to_apex(V_b=b.velocity, g=p["g"], v_t=vt)
     pairs = [(f.apex.height, H), (f.apex.t, b.t + t_up),
-             (f.landing.t, b.t + t_up + drag.fall_time(H, p["g"], vt)),
-             (f.landing.speed, drag.impact_speed(H, p["g"], vt))]
+             (f.landing.t, b.t + t_up + drag.fall_time(H=H, g=p["g"], v_t=vt)),
+             (f.landing.speed, drag.impact_speed(H=H, g=p["g"], v_t=vt))]
     e = max(relative_error(a, c) for a, c in pairs)
     return row("vertical coast with drag (C_D 0.5): apex, its time, landing time and "
                "speed vs chapter 9's closed forms", "relative 1e-9", f"{e:.0e}",
@@ -133,8 +134,8 @@ def ballistic_range():
     bo = {k: rb.sweep(r, quantity=k, launch_angle=angles) for k in keys}
     land = rb.sweep(r, quantity="landing_downrange", launch_angle=angles)
     heading = np.arcsin(bo["burnout_velocity"] / bo["burnout_speed"])
-    coast = distance.ballistic_range(bo["burnout_speed"], heading, bo["burnout_height"],
-                                     r.g)
+    coast = distance.ballistic_range(V=bo["burnout_speed"], theta=heading, h=bo["burnout_height"],
+                                     g=r.g)
     e = float(np.max(np.abs(bo["burnout_downrange"] + coast - land) / land))
     return row("drag-free slanted flights (6 angles, 30–80°): landing vs burnout + the "
                "ballistic range R(V_b, θ_b, h_b)", "relative 1e-8", f"{e:.0e}",
@@ -170,7 +171,8 @@ def launch_tube_exit():
     f = r.fly(samples=4001)
     p = r.params()
     x_start = r.length * (1 - r.fill)
-    W = rj.tube_work(area, length, r.p0, r.p_atm, r.bottle_area, r.gamma, x_start)
+    W = rj.tube_work(A_t=area, L_t=length, P_0=r.p0, P_A=r.p_atm, S_1=r.bottle_area, gamma=r.gamma,
+                     x_0=x_start)
     M = f.mass[0]
     v = np.sqrt(2 * (W - M * p["g"] * length) / M)
     e = relative_error(f.speed[f.phase == 0][-1], v)

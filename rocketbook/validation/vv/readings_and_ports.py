@@ -54,12 +54,14 @@ def _end_state_closed_form() -> dict:
 
     r = rb.WaterRocket()
     L = r.length
-    P = wj.air_pressure(r.p0, r.x0, L, r.gamma)
-    return {"pressure_end": P, "temperature_end": wj.air_temperature(r.T0, r.x0, L, r.gamma),
-            "thrust_end": wf.thrust(P, r.p_atm, r.nozzle_area),
-            "mass_end": wf.rocket_mass(L, r.dry_mass, r.bottle_area, r.rho, L),
-            "acceleration_end": wf.acceleration(L, r.dry_mass, P, r.p_atm, r.nozzle_area,
-                                                r.bottle_area, r.g, r.rho, L)}
+    P = wj.air_pressure(P_0=r.p0, x_0=r.x0, x=L, gamma=r.gamma)
+    return {"pressure_end": P, "temperature_end": wj.air_temperature(T_0=r.T0, x_0=r.x0, x=L,
+                                                                     gamma=r.gamma),
+            "thrust_end": wf.thrust(P=P, P_A=r.p_atm, S=r.nozzle_area),
+            "mass_end": wf.rocket_mass(L=L, M_0=r.dry_mass, S_1=r.bottle_area, rho=r.rho, x=L),
+            "acceleration_end": wf.acceleration(L=L, M_0=r.dry_mass, P=P, P_A=r.p_atm,
+                                                S=r.nozzle_area, S_1=r.bottle_area, g=r.g,
+                                                rho=r.rho, x=L)}
 
 
 def _reading_rows(readings_, accurate, port, where, end_state=None):

@@ -150,8 +150,8 @@ def work_integrals():
 def _mechanical_energy_at_landing(r, ref):
     from rocketbook.generated import energy_budget as budget
 
-    return budget.mechanical_energy(ref["mass_end"], ref["landing_velocity"], r.g,
-                                    ref["landing_height"])
+    return budget.mechanical_energy(M=ref["mass_end"], V=ref["landing_velocity"], g=r.g,
+                                    h=ref["landing_height"])
 
 
 GENERATED = ("water_jet", "water_flight", "compressible_bernoulli", "gas_jet", "gas_flight",
