@@ -59,6 +59,7 @@ from rocketbook.models.flight import Event, Flight
 from rocketbook.numerics.gauss import first_crossing, gauss_grid
 from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
 from rocketbook.numerics.separable import Phase, Powered
+from rocketbook.numerics.substitution import square_root_ends, square_root_map
 from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
 
@@ -236,12 +237,10 @@ def _log_map(hi, lo):
 def _w_map(hi, lo, rho_b):
     """ρ = ρ_b + w², w linear in σ: cancels the square-root zero of the jet speed at ρ_b."""
     rho_b = rho_b[:, None]
-    w_hi = np.sqrt(np.maximum(hi[:, None] - rho_b, 0.0))
-    w_lo = np.sqrt(np.maximum(lo[:, None] - rho_b, 0.0))
+    w_hi, w_lo = square_root_ends(rho_b, hi[:, None], lo[:, None], 1)
 
     def base(s):
-        w = w_hi + (w_lo - w_hi) * (s + 1) / 2
-        return rho_b + w**2, w * (w_lo - w_hi)
+        return square_root_map(rho_b, w_hi, w_lo, 1, s)[:2]
     return base, w_hi[:, 0], w_lo[:, 0]
 
 
@@ -256,7 +255,7 @@ def _phases(p, idx):
 
     def state(choked, w_hi=None, w_lo=None):
         def f(rho, s):
-            d = None if choked else (w_hi[:, None] + (w_lo - w_hi)[:, None] * (s + 1) / 2)**2
+            d = None if choked else square_root_map(0.0, w_hi[:, None], w_lo[:, None], 1, s)[2]
             st = _state(rows, rho, choked, d)
             return st["rate"], st["accel"]
         return f

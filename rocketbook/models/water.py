@@ -54,6 +54,7 @@ from rocketbook.models.flight import Event, Flight
 from rocketbook.numerics.gauss import first_crossing, gauss_grid
 from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
 from rocketbook.numerics.separable import Phase, Powered
+from rocketbook.numerics.substitution import square_root_ends, square_root_map
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 
@@ -164,22 +165,20 @@ def _phase(q, idx, a, b, pad):
     use_w = q["use_w"][idx][:, None]
     x_e = q["x_e_safe"][idx][:, None]
     a2, b2 = a[:, None], b[:, None]
-    wa = np.sqrt(np.where(use_w, x_e - a2, 0.0))
-    wb = np.sqrt(np.where(use_w, np.maximum(x_e - b2, 0.0), 0.0))
+    wa, wb = (np.where(use_w, w, 0.0) for w in square_root_ends(x_e, a2, b2, -1))
 
     every_w, no_w = bool(use_w.all()), not use_w.any()   # a batch is usually all one kind
 
     def base(s):
-        u = (s + 1) / 2
         if not no_w:
-            w = wa + (wb - wa) * u
+            x_w, jac_w, _ = square_root_map(x_e, wa, wb, -1, s)
             if every_w:
-                return x_e - w**2, w * (wa - wb)
-        x_lin = a2 + (b2 - a2) * u
+                return x_w, jac_w
+        x_lin = a2 + (b2 - a2) * ((s + 1) / 2)
         if no_w:
             return x_lin, np.broadcast_to((b2 - a2) / 2, x_lin.shape)
-        x = np.where(use_w, x_e - w**2, x_lin)
-        jac = np.where(use_w, w * (wa - wb), (b2 - a2) / 2)
+        x = np.where(use_w, x_w, x_lin)
+        jac = np.where(use_w, jac_w, (b2 - a2) / 2)
         return x, np.broadcast_to(jac, x.shape)
 
     r = _rows({k: q[k] for k in ("p0", "p_atm", "nozzle_area", "bottle_area", "gamma", "rho",
@@ -194,11 +193,9 @@ def _phase(q, idx, a, b, pad):
         speed = None
         if not none_finite:
             # d = x_e - x exactly: w² in the w map (x itself is rounded near x_e)
-            if every_w:
-                d = (wa + (wb - wa) * (s + 1) / 2)**2
-            else:
-                w = wa + (wb - wa) * (s + 1) / 2
-                d = np.where(use_w, w**2, np.maximum(x_e_all - xs, 0.0))
+            d = square_root_map(x_e, wa, wb, -1, s)[2]
+            if not every_w:
+                d = np.where(use_w, d, np.maximum(x_e_all - xs, 0.0))
             speed = wj.surface_speed_near_stop(P_A=r["p_atm"], S=r["nozzle_area"],
                                                S_1=r["bottle_area"], gamma=r["gamma"],
                                                rho=r["rho"], x=xs, d_e=d)

@@ -10,6 +10,8 @@ import numpy as np
 from rocketbook.generated import air_pulse as ap, gas_jet as gj, real_jet as rj, water_jet as wj
 from rocketbook.models.water import singular_distances
 from rocketbook.numerics.panels import graded_edges, refine
+from rocketbook.numerics.substitution import (square_root_ends, square_root_fraction,
+                                              square_root_map)
 
 MAX_LOG_SPAN = 3.0      # largest range of ln ρ per panel of the choked air pulse
 
@@ -27,15 +29,13 @@ class WaterPhase:
         use_w = r["use_w"][:, None, None]
         x_e = np.where(r["use_w"], r["x_e"], 0.0)[:, None, None]
         a3, b3 = a[:, None, None], b[:, None, None]
-        u = (sig + 1) / 2
-        wa = np.sqrt(np.where(use_w, x_e - a3, 0.0))
-        wb = np.sqrt(np.where(use_w, np.maximum(x_e - b3, 0.0), 0.0))
-        w = wa + (wb - wa) * u
-        x = np.where(use_w, x_e - w**2, a3 + (b3 - a3) * u)
-        jac = np.where(use_w, w * (wa - wb), (b3 - a3) / 2)
+        wa, wb = (np.where(use_w, w, 0.0) for w in square_root_ends(x_e, a3, b3, -1))
+        x_w, jac_w, w2 = square_root_map(x_e, wa, wb, -1, sig)
+        x = np.where(use_w, x_w, a3 + (b3 - a3) * ((sig + 1) / 2))
+        jac = np.where(use_w, jac_w, (b3 - a3) / 2)
         finite = np.isfinite(r["x_e"])[:, None, None]
-        d = np.where(use_w, w**2, np.where(finite, np.maximum(np.where(finite, r["x_e"][:, None,
-                                                                        None], 0) - x, 0), 1))
+        d = np.where(use_w, w2, np.where(finite, np.maximum(np.where(finite, r["x_e"][:, None,
+                                                                       None], 0) - x, 0), 1))
         return x, np.broadcast_to(jac, x.shape), d
 
     def sigma(self, r, a, b, xs):
@@ -43,11 +43,11 @@ class WaterPhase:
         of :meth:`geometry`."""
         use_w = r["use_w"][:, None]
         x_e = np.where(r["use_w"], r["x_e"], 0.0)[:, None]
-        wa = np.sqrt(np.where(use_w, x_e - a[:, None], 0.0))
-        wb = np.sqrt(np.where(use_w, np.maximum(x_e - b[:, None], 0.0), 0.0))
-        w = np.sqrt(np.where(use_w, np.maximum(x_e - xs, 0.0), 0.0))
+        wa, wb = (np.where(use_w, w, 0.0)
+                  for w in square_root_ends(x_e, a[:, None], b[:, None], -1))
         with np.errstate(divide="ignore", invalid="ignore"):
-            u = np.where(use_w, (w - wa) / (wb - wa), (xs - a[:, None]) / (b - a)[:, None])
+            u = np.where(use_w, square_root_fraction(x_e, wa, wb, -1, xs),
+                         (xs - a[:, None]) / (b - a)[:, None])
         return (2 * np.nan_to_num(u) - 1)[..., None]
 
     def edges(self, r, a, b, level):
@@ -130,9 +130,7 @@ class AirPhase:
             rho = np.exp(la + (lb - la) * u)
             return rho, rho * (lb - la) / 2, None
         rb = r["rho_b"][:, None, None]
-        wa, wb = np.sqrt(np.maximum(a3 - rb, 0)), np.sqrt(np.maximum(b3 - rb, 0))
-        w = wa + (wb - wa) * u
-        return rb + w**2, w * (wb - wa), w**2
+        return square_root_map(rb, *square_root_ends(rb, a3, b3, 1), 1, sig)
 
     def sigma(self, r, a, b, rhos):
         """σ of densities rhos (rows, samples) -> (rows, samples, 1): the inverse of
@@ -143,8 +141,7 @@ class AirPhase:
                 u = np.log(rhos / a2) / np.log(b2 / a2)
             else:
                 rb = r["rho_b"][:, None]
-                wa, wb = np.sqrt(np.maximum(a2 - rb, 0)), np.sqrt(np.maximum(b2 - rb, 0))
-                u = (np.sqrt(np.maximum(rhos - rb, 0)) - wa) / (wb - wa)
+                u = square_root_fraction(rb, *square_root_ends(rb, a2, b2, 1), 1, rhos)
         return (2 * np.nan_to_num(u) - 1)[..., None]
 
     def edges(self, r, a, b, level):

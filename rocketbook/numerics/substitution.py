@@ -1,0 +1,34 @@
+"""The change of variable that cancels a square-root end of a jet: q = end + sign·w², with w
+linear in σ ∈ [-1, 1].
+
+The water jet's speed vanishes like √(x_e - x) where the air is back at P_A (chapter 1), the
+gas jet's like √(ρ - ρ_b) (chapter 4).  In w the integrands are smooth: x = x_e - w²
+(``sign`` -1) for the water, ρ = ρ_b + w² (``sign`` +1) for the air, and dq = 2·sign·w dw
+cancels the zero.  Every model that meets such an end uses these three functions: the
+paper's water and gas solvers (``models.water``, ``models.gas``) and the whole flight's
+phases (``models.whole.phases``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def square_root_ends(end, a, b, sign):
+    """w at the two ends of a phase from q = a to q = b: √(sign·(a - end)) and
+    √(sign·(b - end)), 0 where the end is reached or passed."""
+    return (np.sqrt(np.maximum(sign * (a - end), 0.0)),
+            np.sqrt(np.maximum(sign * (b - end), 0.0)))
+
+
+def square_root_map(end, w_a, w_b, sign, sigma):
+    """(q, dq/dσ, w²) at σ, with w = w_a + (w_b - w_a)(σ + 1)/2 and q = end + sign·w²;
+    w² is sign·(q - end) without the rounding of q."""
+    w = w_a + (w_b - w_a) * ((sigma + 1) / 2)
+    w2 = w**2
+    return end + sign * w2, sign * w * (w_b - w_a), w2
+
+
+def square_root_fraction(end, w_a, w_b, sign, q):
+    """The inverse of :func:`square_root_map`: (σ + 1)/2 of q (NaN where w_a = w_b)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return (np.sqrt(np.maximum(sign * (q - end), 0.0)) - w_a) / (w_b - w_a)
