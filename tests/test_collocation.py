@@ -11,7 +11,8 @@ import pytest
 import rocketbook as rb
 from rocketbook.numerics import collocation
 from rocketbook.models import whole
-from rocketbook.models.whole import sampling, solver, state
+from rocketbook.models.batch import batch_rows
+from rocketbook.models.whole import sampling, solver
 from rocketbook.numerics.gauss import gauss_grid
 
 ROCKETS = [
@@ -52,7 +53,7 @@ def test_each_half_of_a_paired_batch_is_its_rule_alone():
     q = batch(ROCKETS)
     n = len(ROCKETS)
     fine, coarse = gauss_grid(10), collocation.PaddedRule(8, 10)
-    both = state.batch_rows(q, np.tile(np.arange(n), 2))
+    both = batch_rows(q, np.tile(np.arange(n), 2))
     pair = solver.fly_batch(both, 0, collocation.PairedRule(fine, coarse, n), None)
     first, second = solver.split_rules(pair, n)
     assert_same_flights(first, solver.fly_batch(q, 0, fine, None), q, rel=1e-11)

@@ -60,6 +60,7 @@ from rocketbook.numerics.gauss import first_crossing, gauss_grid
 from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
 from rocketbook.numerics.separable import Phase, Powered
 from rocketbook.numerics.substitution import square_root_ends, square_root_map
+from rocketbook.models.batch import batch_rows
 from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
 
@@ -163,30 +164,7 @@ class GasRocket(Model):
 
 # --- the physics at a vessel density, per regime (all from the generated modules) ----------
 
-class _Rows:
-    """The parameters of a batch (or of its rows ``rows``), shaped (rows, 1) to broadcast
-    against a node axis."""
-
-    def __init__(self, p, rows=slice(None)):
-        self.P0 = p["p0"][rows, None]
-        self.PA = p["p_atm"][rows, None]
-        self.V0 = p["volume"][rows, None]
-        self.S = p["nozzle_area"][rows, None]
-        self.M0 = p["dry_mass"][rows, None]
-        self.T0 = p["T0"][rows, None]
-        self.gam = p["gamma"][rows, None]
-        self.m0 = p["molar_mass"][rows, None]
-        self.R = p["R"][rows, None]
-        self.g = p["g"][rows, None]
-        self.cons = p["consistent_energy"][rows, None]
-        self.pth = p["pressure_thrust"][rows, None]
-        self.rho0 = p["rho0"][rows, None]
-        self.P_c = p["P_c"][rows, None]
-        self.rho_c = p["rho_c"][rows, None]
-        self.rho_b = p["rho_b"][rows, None]
-
-
-def _state(r: _Rows, rho, choked, d=None):
+def _state(r: dict, rho, choked, d=None):
     """Vessel pressure and exit state at vessel density ``rho``; ``choked`` selects the regime
     (an array broadcasting with ``rho``).  ``d`` = ρ - ρ_b where the caller knows it exactly
     (the w map: d = w²), for the subsonic jet speed near the end of thrust.  Returns a dict of
@@ -194,30 +172,30 @@ def _state(r: _Rows, rho, choked, d=None):
     _, gj, gf = _generated()
     choked = np.broadcast_to(choked, np.broadcast_shapes(np.shape(choked), np.shape(rho)))
     with np.errstate(divide="ignore", invalid="ignore"):
-        P_ch = np.where(r.cons, gf.blowdown_pressure_choked_consistent(P_0=r.P0, gamma=r.gam,
-                                                                       rho=rho, rho_0=r.rho0),
-                        gf.blowdown_pressure_choked(P_0=r.P0, P_A=r.PA, gamma=r.gam, rho=rho,
-                                                    rho_0=r.rho0))
-        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r.P_c, gamma=r.gam, rho=rho,
-                                                         rho_c=r.rho_c), r.PA)
+        P_ch = np.where(r["consistent_energy"], gf.blowdown_pressure_choked_consistent(P_0=r["p0"], gamma=r["gamma"],
+                                                                       rho=rho, rho_0=r["rho0"]),
+                        gf.blowdown_pressure_choked(P_0=r["p0"], P_A=r["p_atm"], gamma=r["gamma"], rho=rho,
+                                                    rho_0=r["rho0"]))
+        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r["P_c"], gamma=r["gamma"], rho=rho,
+                                                         rho_c=r["rho_c"]), r["p_atm"])
         P = np.where(choked, P_ch, P_sub)
-        d = np.maximum(rho - r.rho_b if d is None else d, 0.0)
-        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=r.gam, rho=rho),
-                     gf.exit_velocity_near_burnout(P=P, gamma=r.gam, rho=rho, rho_b=r.rho_b,
+        d = np.maximum(rho - r["rho_b"] if d is None else d, 0.0)
+        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=r["gamma"], rho=rho),
+                     gf.exit_velocity_near_burnout(P=P, gamma=r["gamma"], rho=rho, rho_b=r["rho_b"],
                                                    d_b=d))
-        rho_e = np.where(choked, gj.exit_density_choked(gamma=r.gam, rho=rho),
-                         gj.exit_density_subsonic(P=P, P_A=r.PA, gamma=r.gam, rho=rho))
-        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=r.R, gamma=r.gam, m_0=r.m0,
+        rho_e = np.where(choked, gj.exit_density_choked(gamma=r["gamma"], rho=rho),
+                         gj.exit_density_subsonic(P=P, P_A=r["p_atm"], gamma=r["gamma"], rho=rho))
+        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=r["R"], gamma=r["gamma"], m_0=r["molar_mass"],
                                                           rho=rho),
-                       gj.exit_temperature_subsonic(P=P, P_A=r.PA, R=r.R, gamma=r.gam, m_0=r.m0,
+                       gj.exit_temperature_subsonic(P=P, P_A=r["p_atm"], R=r["R"], gamma=r["gamma"], m_0=r["molar_mass"],
                                                     rho=rho))
-    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=r.gam), r.PA)
+    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=r["gamma"]), r["p_atm"])
     v = np.where(np.isfinite(v), v, 0.0)
-    thrust = gf.momentum_thrust(S=r.S, rho_e=rho_e, v=v) + np.where(
-        r.pth, gf.pressure_thrust(P_A=r.PA, P_e=P_e, S=r.S), 0.0)
+    thrust = gf.momentum_thrust(S=r["nozzle_area"], rho_e=rho_e, v=v) + np.where(
+        r["pressure_thrust"], gf.pressure_thrust(P_A=r["p_atm"], P_e=P_e, S=r["nozzle_area"]), 0.0)
     return dict(P=P, v=v, rho_e=rho_e, T_e=T_e, P_e=P_e, thrust=thrust,
-                rate=gj.density_rate(S=r.S, V_0=r.V0, rho_e=rho_e, v=v),
-                accel=gf.acceleration(F=thrust, M_0=r.M0, V_0=r.V0, g=r.g, rho=rho))
+                rate=gj.density_rate(S=r["nozzle_area"], V_0=r["volume"], rho_e=rho_e, v=v),
+                accel=gf.acceleration(F=thrust, M_0=r["dry_mass"], V_0=r["volume"], g=r["g"], rho=rho))
 
 
 # --- the powered phase as phases over rho ---------------------------------------------------
@@ -247,7 +225,7 @@ def _w_map(hi, lo, rho_b):
 def _phases(p, idx):
     """The powered phase of rockets ``idx`` in time order: pad (choked, subsonic), flight
     (choked, subsonic); the choked phases in ln ρ, cut into pieces of at most MAX_LOG_SPAN."""
-    rows = _Rows(p, idx)
+    rows = batch_rows(p, idx, column=True)
     rho0, rho_c, rho_b, rho_l = (p[k][idx] for k in ("rho0", "rho_c", "rho_b", "rho_l"))
     span = np.log(rho0 / np.maximum(rho_c, np.finfo(float).tiny))
     pieces = max(1, int(np.ceil(np.max(span, initial=0.0) / MAX_LOG_SPAN)))
@@ -344,15 +322,15 @@ def _prepare(p):
     q = dict(p, rho0=rho0, rho_c=rho_c, rho_b=rho_b, P_c=P_c, vacuum=vacuum, choked0=choked0)
     # lift-off: where the net upward force first turns positive (at once, usually)
     nrow = len(P0)
-    start = _state(_Rows(q), rho0[:, None], choked0[:, None])
+    start = _state(batch_rows(q, column=True), rho0[:, None], choked0[:, None])
     heavy = start["accel"][:, 0] <= 0
     rho_l = rho0.copy()
     lifts = np.ones(nrow, dtype=bool)
     if heavy.any():
-        sub = _Rows(q, np.nonzero(heavy)[0])
+        sub = batch_rows(q, np.nonzero(heavy)[0], column=True)
 
         def accel(rs):
-            return _state(sub, rs, rs > sub.rho_c)["accel"]
+            return _state(sub, rs, rs > sub["rho_c"])["accel"]
 
         xl, found = first_crossing(accel, rho0[heavy], rho_b[heavy])
         rho_l[heavy] = np.where(found, xl, rho_b[heavy])
@@ -420,7 +398,7 @@ def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) ->
     vacuum = bool(sol["vacuum"][0])
     in_burn = vacuum and int(panel[0]) >= 0
     d = pw.dense(samples, until=(int(panel[0]), float(s_top[0])) if in_burn else None)
-    rows = _Rows(q)
+    rows = batch_rows(q, column=True)
     rho = d["q"][None, :]
     tags = np.array([ph.tag == "choked" for ph in phases])
     choked = tags[d["phase"]]

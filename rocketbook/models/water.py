@@ -55,6 +55,7 @@ from rocketbook.numerics.gauss import first_crossing, gauss_grid
 from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
 from rocketbook.numerics.separable import Phase, Powered
 from rocketbook.numerics.substitution import square_root_ends, square_root_map
+from rocketbook.models.batch import batch_rows
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 
@@ -112,10 +113,6 @@ def bottle_geometry(volume: float, diameter: float, throat_diameter: float,
 
 # --- the solver ---------------------------------------------------------------------------
 
-def _rows(p: dict, idx) -> dict:
-    return {k: v[idx][:, None] for k, v in p.items()}
-
-
 def _prepare(p: dict) -> dict:
     """Per rocket: the start x0, where the jet would stop (x_e; inf in vacuum), where the burn
     ends, the pole of 1/M beyond the end of the water, and the lift-off point."""
@@ -152,8 +149,9 @@ def _prepare(p: dict) -> dict:
 def _accel(q, idx, xs):
     """dV/dt (3-1′) at water positions xs (rows, m) of the rockets idx."""
     wj, wf = _generated()
-    r = _rows({k: q[k] for k in ("p0", "p_atm", "gamma", "length", "dry_mass", "nozzle_area",
-                                 "bottle_area", "g", "rho", "x0")}, idx)
+    r = batch_rows({k: q[k] for k in ("p0", "p_atm", "gamma", "length", "dry_mass",
+                                      "nozzle_area", "bottle_area", "g", "rho", "x0")},
+                   idx, column=True)
     P = np.maximum(wj.air_pressure(P_0=r["p0"], x_0=r["x0"], x=xs, gamma=r["gamma"]), r["p_atm"])
     return wf.acceleration(L=r["length"], M_0=r["dry_mass"], P=P, P_A=r["p_atm"],
                            S=r["nozzle_area"], S_1=r["bottle_area"], g=r["g"], rho=r["rho"], x=xs)
@@ -181,8 +179,8 @@ def _phase(q, idx, a, b, pad):
         jac = np.where(use_w, jac_w, (b2 - a2) / 2)
         return x, np.broadcast_to(jac, x.shape)
 
-    r = _rows({k: q[k] for k in ("p0", "p_atm", "nozzle_area", "bottle_area", "gamma", "rho",
-                                 "x0")}, idx)
+    r = batch_rows({k: q[k] for k in ("p0", "p_atm", "nozzle_area", "bottle_area", "gamma",
+                                      "rho", "x0")}, idx, column=True)
 
     finite = np.isfinite(q["x_e"][idx])[:, None]
     x_e_all = np.where(finite, q["x_e"][idx][:, None], 0.0)

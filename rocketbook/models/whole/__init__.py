@@ -49,7 +49,7 @@ must end before the thrust does.
 The package, phase by phase (each module imports only those above it):
 
 - ``options``: the options, their validation, each rocket's start (``prepare``);
-- ``state``: the state vector's layout, rows of a batch;
+- ``state``: the state vector's layout;
 - ``phases``: the powered phases, as what each knows of its natural variable;
 - ``powered``: the motion through a powered phase (collocation), the pad, the rail, the tube;
 - ``coast``: the coast;

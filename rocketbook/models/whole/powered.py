@@ -6,8 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from rocketbook.models.batch import batch_rows
 from rocketbook.models.whole.phases import TubePhase
-from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_, batch_rows
+from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_
 from rocketbook.numerics.collocation import (accumulate, first_root, interpolate, nodes, picard,
                                              quadrature, subgrid)
 from rocketbook.numerics.gauss import first_crossing

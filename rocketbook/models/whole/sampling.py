@@ -7,12 +7,13 @@ import numpy as np
 from rocketbook.generated import drag as dr, water_jet as wj
 from rocketbook.models.flight import Event, Flight
 from rocketbook.models.water import PAPER, describe_rows, validate as validate_paper
+from rocketbook.models.batch import batch_rows
 from rocketbook.models.whole.coast import terminal_speed
 from rocketbook.models.whole.options import prepare, validate
 from rocketbook.models.whole.phases import AirPhase, TubePhase, WaterPhase
 from rocketbook.models.whole.powered import masses_full
 from rocketbook.models.whole.solver import LOOSE, NODES, solve
-from rocketbook.models.whole.state import H_, S_, TH, T_, V_, X_, batch_rows
+from rocketbook.models.whole.state import H_, S_, TH, T_, V_, X_
 from rocketbook.numerics.collocation import first_rule, interpolate
 
 

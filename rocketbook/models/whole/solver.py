@@ -6,12 +6,13 @@ from __future__ import annotations
 import numpy as np
 
 from rocketbook.models.parameters import check_tolerance
+from rocketbook.models.batch import batch_rows
 from rocketbook.models.whole.coast import (coast_events, coast_mass, fly_coast, slanted_coast,
                                            vertical_coast, vertical_fall)
 from rocketbook.models.whole.options import prepare
 from rocketbook.models.whole.phases import AirPhase, WaterPhase
 from rocketbook.models.whole.powered import fly_powered, fly_tube, interval_state, root_rows
-from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_, batch_rows
+from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_
 from rocketbook.numerics.collocation import PICARD_TOL, PaddedRule, PairedRule, subgrid
 from rocketbook.numerics.gauss import gauss_grid
 from rocketbook.numerics.integrate import ConvergenceError, contract_scales

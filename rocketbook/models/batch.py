@@ -1,0 +1,16 @@
+"""A batch of rockets, the one way every model holds one: a dict of parameter arrays, one
+row per rocket (shape (rows,)); anything that is not such an array (a scalar setting, a
+tolerance) is shared by every row."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def batch_rows(q: dict, idx=slice(None), column: bool = False) -> dict:
+    """The rows ``idx`` of the batch ``q``: its per-rocket arrays indexed, the rest shared;
+    with ``column`` each array shaped (rows, 1), to broadcast against a node axis."""
+    if column:
+        return {k: (v[idx][:, None] if isinstance(v, np.ndarray) and v.ndim == 1 else v)
+                for k, v in q.items()}
+    return {k: (v[idx] if isinstance(v, np.ndarray) and v.ndim == 1 else v)
+            for k, v in q.items()}
