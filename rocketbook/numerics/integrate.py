@@ -95,6 +95,46 @@ def estimate(coarse: dict, fine: dict) -> np.ndarray:
     return worst
 
 
+def refine_rows(step, rows: int, tol: float, levels, fail) -> dict:
+    """The one refinement loop of every model.
+
+    ``step(level, idx, previous)`` returns the results of the rows ``idx`` at ``level`` (a
+    dict whose per-row arrays have ``len(idx)`` rows) and their error estimate; ``previous``
+    is those rows' last result (``None`` at the first level).  Rows whose estimate is not
+    at most ``tol`` (NaN never is) go on to the next of ``levels``; the first row that never
+    meets it raises ``fail(i, estimate, level)``.  Returns the merged results, with
+    ``error_estimate`` and ``level`` per row.
+    """
+    def per_row(value, n):
+        return isinstance(value, np.ndarray) and value.shape[:1] == (n,)
+
+    todo = np.arange(rows)
+    out = None
+    for lev in levels:
+        previous = None if out is None else {k: v[todo] for k, v in out.items()
+                                              if per_row(v, rows)}
+        new, err = step(lev, todo, previous)
+        if out is None:
+            out = {k: (np.array(v, copy=True) if per_row(v, rows) else v)
+                   for k, v in new.items()}
+            out["error_estimate"] = np.array(err, dtype=float, copy=True)
+            out["level"] = np.full(rows, lev, dtype=int)
+        else:
+            for k, v in new.items():
+                if per_row(v, len(todo)):
+                    out[k][todo] = v
+                elif len(todo) == rows:     # what belongs to the whole batch (a single
+                    out[k] = v              # flight's segments): from its finest level
+            out["error_estimate"][todo] = err
+            out["level"][todo] = lev
+        bad = ~(err <= tol)
+        if not bad.any():
+            return out
+        todo = todo[bad]
+    i = int(todo[0])
+    raise fail(i, out["error_estimate"][i], lev)
+
+
 def converge(solve, rows: int, describe=None, tol: float | None = None,
              max_level: int | None = None, coarse=None) -> dict:
     """Results of ``solve`` with an error estimate that meets ``tol`` for every row.
@@ -111,37 +151,27 @@ def converge(solve, rows: int, describe=None, tol: float | None = None,
     """
     tol = TOLERANCE if tol is None else tol
     max_level = MAX_LEVEL if max_level is None else max_level
-    idx = np.arange(rows)
-    if coarse is None:
-        first, out, lev = solve(0, idx), solve(1, idx), 1
-    else:
-        first, out, lev = coarse(0, idx), solve(0, idx), 0
-    est = estimate(first, out)
-    out = {key: np.array(value, copy=True) for key, value in out.items()}
-    level = np.full(rows, lev, dtype=int)
-    bad = ~(est <= tol)
-    while bad.any():
-        if lev >= max_level:
-            i = int(np.argmax(bad))
-            who = describe(i) if describe else f"row {i}"
-            raise ConvergenceError(
-                f"the quadrature could not reach the relative accuracy {tol:g} for {who} "
-                f"(estimate {est[i]:.1e} after halving every panel {lev} times); this rocket "
-                "lies outside the domain the solver is built for")
-        sub = np.nonzero(bad)[0]
-        finer = solve(lev + 1, sub)
-        prev = {key: value[sub] for key, value in out.items()}
-        e = estimate(prev, finer)
-        for key, value in finer.items():
-            out[key][sub] = value
-        est[sub] = e
-        level[sub] = lev + 1
-        bad = np.zeros(rows, dtype=bool)
-        bad[sub] = ~(e <= tol)
-        lev += 1
-    out["error_estimate"] = est
-    out["level"] = level
-    return out
+
+    def step(level, idx, previous):
+        if previous is not None:
+            finer = solve(level, idx)
+            return finer, estimate(previous, finer)
+        if coarse is None:
+            first, out = solve(0, idx), solve(1, idx)
+        else:
+            first, out = coarse(0, idx), solve(0, idx)
+        return out, estimate(first, out)
+
+    def fail(i, est, level):
+        who = describe(i) if describe else f"row {i}"
+        return ConvergenceError(
+            f"the quadrature could not reach the relative accuracy {tol:g} for {who} "
+            f"(estimate {est:.1e} after halving every panel {level} times); this rocket "
+            "lies outside the domain the solver is built for")
+
+    first_level = 0 if coarse is not None else 1
+    return refine_rows(step, rows, tol, range(first_level, max(max_level, first_level) + 1),
+                       fail)
 
 
 def flight_notes(sol: dict, heights, apex_in_burn: bool = True) -> list:

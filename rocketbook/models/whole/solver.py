@@ -15,7 +15,7 @@ from rocketbook.models.whole.powered import fly_powered, fly_tube, interval_stat
 from rocketbook.models.whole.state import H_, K_STATE, S_, TH, T_, V_, WD, WT, X_
 from rocketbook.numerics.collocation import PICARD_TOL, PaddedRule, PairedRule, subgrid
 from rocketbook.numerics.gauss import gauss_grid
-from rocketbook.numerics.integrate import ConvergenceError, contract_scales
+from rocketbook.numerics.integrate import ConvergenceError, contract_scales, refine_rows
 
 NODES, COARSE = 16, 12
 TOLERANCE = 1e-10
@@ -264,8 +264,8 @@ def solve_levels(q, rows, describe, keep, nodes_fixed, tol):
         return out
     n, m = (NODES, COARSE) if tol < LOOSE else (10, 8)
     fine_grid, coarse_grid = gauss_grid(n), PaddedRule(m, n)
-    result, todo = None, np.arange(rows)
-    for level in range(MAX_LEVEL + 1):
+
+    def step(level, todo, previous):
         r = q if len(todo) == rows else batch_rows(q, todo)
         # both rules in one batch: the rows twice over, the fine rule's first
         count = len(todo)
@@ -274,24 +274,14 @@ def solve_levels(q, rows, describe, keep, nodes_fixed, tol):
             lambda i, todo=todo, count=count: describe(todo[i % count]))
         pair = fly_batch(both, level, PairedRule(fine_grid, coarse_grid, count), sub, keep)
         fine, coarse = split_rules(pair, count)
-        err = estimate(fine, coarse, r)
-        fine["error_estimate"] = err
-        fine["level"] = np.full(len(todo), level)
-        if result is None:
-            result = fine
-        else:
-            for k, v in fine.items():
-                if isinstance(v, np.ndarray) and v.shape[:1] == (len(todo),):
-                    result[k][todo] = v
-        bad = err > tol
-        if not bad.any():
-            return result
-        todo = todo[bad]
-    i = int(todo[0])
-    who = describe(i) if describe else f"row {i}"
-    raise ConvergenceError(f"the whole flight of {who} did not converge (error estimate "
-                           f"{result['error_estimate'][i]:.2g} after {MAX_LEVEL} panel "
-                           "halvings)")
+        return fine, estimate(fine, coarse, r)
+
+    def fail(i, est, level):
+        who = describe(i) if describe else f"row {i}"
+        return ConvergenceError(f"the whole flight of {who} did not converge (error estimate "
+                                f"{est:.2g} after {MAX_LEVEL} panel halvings)")
+
+    return refine_rows(step, rows, tol, range(MAX_LEVEL + 1), fail)
 
 
 def split_rules(pair, count):
