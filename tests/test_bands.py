@@ -124,7 +124,7 @@ def test_monte_carlo_spread_matches_the_one_at_a_time_swings(course):
 
 
 def test_sweep_stays_the_function_after_its_module_is_imported():
-    # a fresh interpreter: rocketbook.bands imports the submodule rocketbook.models.sweep first
+    # a fresh interpreter: rocketbook.measurements.bands imports the submodule rocketbook.models.sweep first
     import subprocess
     import sys
     code = ("import rocketbook.measurements.bands, rocketbook.models.sweep, rocketbook as rb; "
