@@ -5,7 +5,7 @@ Every function here was derived and verified in book/02-water-flight.ipynb; chan
 chapter and run `make codegen`, never this file."""
 import numpy
 
-__all__ = ['acceleration', 'rocket_mass', 'thrust']
+__all__ = ['acceleration', 'acceleration_of_surface_speed', 'rocket_mass', 'thrust']
 
 
 def acceleration(*, L, M_0, P, P_A, S, S_1, g, rho, x):
@@ -20,6 +20,20 @@ def acceleration(*, L, M_0, P, P_A, S, S_1, g, rho, x):
     Arguments (SI units, keyword-only): L, M_0, P, P_A, S, S_1, g, rho, x.
     """
     return 2*S*(P - P_A)/(M_0 + S_1*rho*(L - x)) - g
+
+
+def acceleration_of_surface_speed(*, L, M_0, S, S_1, g, rho, x, xdot):
+    r"""The same acceleration from the surface speed dx/dt instead of P.
+
+    Paper eq. (3-1′) with (2-2).
+
+    .. math::
+
+        \frac{dV}{dt} = - g + \frac{S_{1}^{2} \rho \dot{x}^{2}}{S \left(M_{0} + S_{1} \rho \left(L - x\right)\right)}
+
+    Arguments (SI units, keyword-only): L, M_0, S, S_1, g, rho, x, xdot.
+    """
+    return -g + S_1**2*rho*xdot**2/(S*(M_0 + S_1*rho*(L - x)))
 
 
 def rocket_mass(*, L, M_0, S_1, rho, x):

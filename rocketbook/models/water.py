@@ -159,7 +159,7 @@ def _accel(q, idx, xs):
 
 def _phase(q, idx, a, b, pad):
     """The water phase from x = a to x = b (rows,) as a :class:`Phase`, in x or in w."""
-    wj, _ = _generated()
+    wj, wf = _generated()
     use_w = q["use_w"][idx][:, None]
     x_e = q["x_e_safe"][idx][:, None]
     a2, b2 = a[:, None], b[:, None]
@@ -180,7 +180,8 @@ def _phase(q, idx, a, b, pad):
         return x, np.broadcast_to(jac, x.shape)
 
     r = batch_rows({k: q[k] for k in ("p0", "p_atm", "nozzle_area", "bottle_area", "gamma",
-                                      "rho", "x0")}, idx, column=True)
+                                      "rho", "x0", "length", "dry_mass", "g")},
+                   idx, column=True)
 
     finite = np.isfinite(q["x_e"][idx])[:, None]
     x_e_all = np.where(finite, q["x_e"][idx][:, None], 0.0)
@@ -202,7 +203,13 @@ def _phase(q, idx, a, b, pad):
                                      S_1=r["bottle_area"], gamma=r["gamma"], rho=r["rho"], x=xs,
                                      x_0=r["x0"])
             speed = plain if speed is None else np.where(finite, speed, plain)
-        return speed, (None if pad else _accel(q, idx, xs))
+        if pad:
+            return speed, None
+        # from the surface speed already at hand: no second power of x per node, and no
+        # cancellation in P - P_A near x_e (chapter 2, acceleration_of_surface_speed)
+        return speed, wf.acceleration_of_surface_speed(
+            L=r["length"], M_0=r["dry_mass"], S=r["nozzle_area"], S_1=r["bottle_area"],
+            g=r["g"], rho=r["rho"], x=xs, xdot=speed)
 
     left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx], q["use_w"][idx])
     return Phase(base, state, pad, left, right, tag="pad" if pad else "flight",

@@ -32,6 +32,7 @@ g = sp.Symbol("g", positive=True)                 # gravitational acceleration [
 V = sp.Symbol("V", real=True)                     # rocket velocity, ground frame, upward [m/s]
 X = sp.Symbol("X", real=True)                     # rocket height [m]
 u = sp.Symbol("u", positive=True)                 # jet speed relative to the rocket, §3 [m/s]
+x_dot = sp.Symbol("xdot", real=True)              # the water surface's speed dx/dt, §3 [m/s]
 U = sp.Symbol("U", positive=True)                 # internal energy of the vessel gas [J]
 n = sp.Symbol("n", positive=True)                 # moles of gas in the vessel
 
