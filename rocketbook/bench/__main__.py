@@ -41,10 +41,11 @@ def water_cases(report):
            f"rb.sweep is {loop / sweep:.0f}x faster")
     # what the error estimate and refinement cost: the same sweep on one fixed rule
     from rocketbook.models import water
+    from rocketbook.numerics.integrate import NODES
     params = {**rocket.params(), "fill": fills, "p0": pressures}
     flat = dict(zip(params, (np.ravel(a) for a in np.broadcast_arrays(
         *(np.asarray(v, dtype=float) for v in params.values())))))
-    fixed = best_time(lambda: water.solve_batch(dict(flat), nodes=water.NODES), number=3)
+    fixed = best_time(lambda: water.solve_batch(dict(flat), nodes=NODES), number=3)
     report("water: same sweep, one fixed rule (no error estimate)", fixed,
            f"the estimate costs {sweep / fixed:.1f}x")
     light = rocket.replace(dry_mass=1e-4)

@@ -14,3 +14,13 @@ def batch_rows(q: dict, idx=slice(None), column: bool = False) -> dict:
                 for k, v in q.items()}
     return {k: (v[idx] if isinstance(v, np.ndarray) and v.ndim == 1 else v)
             for k, v in q.items()}
+
+
+def describe_rows(p: dict, model: str, flags=()) -> "callable":
+    """``describe(i)``: row i of the batch ``p`` as the ``model(...)`` that names it in a
+    :class:`~rocketbook.numerics.integrate.ConvergenceError` (the ``flags`` as booleans)."""
+    def describe(i):
+        return f"{model}(" + ", ".join(
+            f"{k}={bool(v[i])}" if k in flags else f"{k}={float(v[i]):.6g}"
+            for k, v in p.items()) + ")"
+    return describe

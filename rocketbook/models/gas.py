@@ -56,11 +56,12 @@ import numpy as np
 
 from rocketbook import paper
 from rocketbook.models.flight import Event, Flight
-from rocketbook.numerics.gauss import first_crossing, gauss_grid
-from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
-from rocketbook.numerics.separable import Phase, Powered
+from rocketbook.numerics.gauss import first_crossing
+from rocketbook.numerics.integrate import (flight_notes, levels, method_text, single_powered,
+                                           solve)
+from rocketbook.numerics.separable import Phase
 from rocketbook.numerics.substitution import square_root_ends, square_root_map
-from rocketbook.models.batch import batch_rows
+from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
 
@@ -348,14 +349,6 @@ def _level(q, nodes, shared=None, keep=None):
                   shared=shared, keep=keep)
 
 
-def _describe(p):
-    def describe(i):
-        return "GasRocket(" + ", ".join(
-            f"{k}={bool(v[i])}" if k in _FLAGS else f"{k}={float(v[i]):.6g}"
-            for k, v in p.items()) + ")"
-    return describe
-
-
 def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = None):
     """Burnout, apex and choke end of a batch of gas rockets (a dict of validated,
     broadcast parameter arrays), and the per-rocket quantities derived for it."""
@@ -363,12 +356,9 @@ def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = Non
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     nrow = len(q["p0"])
-    # the phases and their turning points are the same for both rules; a single rocket
-    # keeps its last Powered, the one its result came from, for sample_flight
-    shared, keep = {}, ({} if nrow == 1 else None)
-    out = solve(lambda n: _level(q, n, shared, keep), nrow, _describe(p), nodes, tol)
-    if keep is not None:
-        q["powered"] = keep
+    out = solve(lambda n, shared, keep: _level(q, n, shared, keep), nrow,
+                describe_rows(p, "GasRocket", _FLAGS), nodes, tol)
+    q["powered"] = out.pop("powered")       # a single rocket's Powered, for sample_flight
     vac = q["vacuum"]
     # in vacuum the jet never stops: the powered phase is cut at the apex when that comes
     # within it, else where what the jet has left to give is negligible (see _prepare)
@@ -389,10 +379,7 @@ def solve_batch(p: dict, nodes: int | None = None, tolerance: float | None = Non
 def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     cb, gj, gf = _generated()
     r = rocket
-    n = NODES if nodes is None else int(nodes)
-    pw = q.get("powered", {}).get(n)          # the one the result came from (solve_batch)
-    if pw is None or pw.t_b.shape[0] != 1:
-        pw = Powered(_phases(q, np.array([0])), gauss_grid(n), int(sol["level"][0]))
+    pw = single_powered(q["powered"], sol, lambda idx: _phases(q, idx), nodes)
     phases = pw.phases
     _, _, panel, s_top = pw.apex(q["g"][:1], q["lifts"][:1])
     vacuum = bool(sol["vacuum"][0])

@@ -51,11 +51,12 @@ from __future__ import annotations
 import numpy as np
 
 from rocketbook.models.flight import Event, Flight
-from rocketbook.numerics.gauss import first_crossing, gauss_grid
-from rocketbook.numerics.integrate import NODES, flight_notes, levels, method_text, solve
-from rocketbook.numerics.separable import Phase, Powered
+from rocketbook.numerics.gauss import first_crossing
+from rocketbook.numerics.integrate import (flight_notes, levels, method_text, single_powered,
+                                           solve)
+from rocketbook.numerics.separable import Phase
 from rocketbook.numerics.substitution import square_root_ends, square_root_map
-from rocketbook.models.batch import batch_rows
+from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 
@@ -260,14 +261,6 @@ def _level(q, nodes, shared=None, keep=None):
                   keep=keep)
 
 
-def describe_rows(p):
-    """``describe(i)``: row i of a batch ``p`` as the ``WaterRocket(...)`` that names it in a
-    :class:`~rocketbook.numerics.integrate.ConvergenceError`."""
-    def describe(i):
-        return "WaterRocket(" + ", ".join(f"{k}={float(v[i]):.6g}" for k, v in p.items()) + ")"
-    return describe
-
-
 def solve_batch(p: dict, nodes: int | None = None,
                 tolerance: float | None = None) -> tuple[dict, dict]:
     """Burnout, apex and lift-off of a batch of rockets (a dict of validated, broadcast
@@ -278,13 +271,10 @@ def solve_batch(p: dict, nodes: int | None = None,
     p = dict(zip(p, (np.ravel(a) for a in np.broadcast_arrays(*p.values()))))   # a 1-d batch
     q = _prepare(p)
     rows = len(q["x0"])
-    # the phases and their turning points are the same for both rules; a single rocket
-    # keeps its last Powered, the one its result came from, for sample_flight
-    shared, keep = {}, ({} if rows == 1 else None)
-    out = solve(lambda n: _level(q, n, shared, keep), rows, describe_rows(p), nodes, tol)
+    out = solve(lambda n, shared, keep: _level(q, n, shared, keep), rows,
+                describe_rows(p, "WaterRocket"), nodes, tol)
+    q["powered"] = out.pop("powered")       # a single rocket's Powered, for sample_flight
     out.update(lifts=q["lifts"], x_end=q["x_end"], x_e=q["x_e"])
-    if keep is not None:
-        q["powered"] = keep
     return out, q
 
 
@@ -292,10 +282,7 @@ def sample_flight(rocket, sol: dict, q: dict, samples: int, nodes) -> Flight:
     """The :class:`Flight` of one rocket from :func:`solve_batch`'s results for it."""
     wj, wf = _generated()
     r = rocket
-    n = NODES if nodes is None else int(nodes)
-    pw = q.get("powered", {}).get(n)          # the one the result came from (solve_batch)
-    if pw is None or pw.t_b.shape[0] != 1:
-        pw = Powered(_phases(q, np.array([0])), gauss_grid(n), int(sol["level"][0]))
+    pw = single_powered(q["powered"], sol, lambda idx: _phases(q, idx), nodes)
     d = pw.dense(samples)
     x = d["q"]
     x0 = r.x0

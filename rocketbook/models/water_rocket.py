@@ -15,6 +15,7 @@ import numpy as np
 from rocketbook import paper
 from rocketbook.models import water
 from rocketbook.models import whole
+from rocketbook.models.batch import describe_rows
 from rocketbook.models.flight import Flight
 from rocketbook.models.parameters import Model, check, check_less, check_single_flag
 
@@ -161,6 +162,5 @@ class WaterRocket(Model):
         options = {k: v for k, v in params.items() if k not in water.PAPER}
         q = whole.validate(dict(paper_part, **options))
         q = {k: np.ravel(v) for k, v in q.items()}
-        return whole.solve(q, water.describe_rows({k: q[k] for k in params
-                                                   if q.get(k) is not None}),
-                           tolerance=tolerance)
+        return whole.solve(q, describe_rows({k: q[k] for k in params if q.get(k) is not None},
+                                            "WaterRocket"), tolerance=tolerance)

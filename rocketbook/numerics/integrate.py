@@ -252,15 +252,32 @@ def levels(phases_for, g, lifts, nodes: int, extra=None, shared: dict | None = N
 
 def solve(level_for, rows: int, describe=None, nodes: int | None = None,
           tol: float | None = None) -> dict:
-    """The models' entry point: :func:`converge` on ``level_for(NODES)`` (a function
-    ``level_for(n)`` returning ``solve(level, idx)`` for n-node panels) to the error target
-    ``tol`` (default :data:`TOLERANCE`), or, with ``nodes``, one fixed rule of that many
-    nodes per panel at level 0, for convergence studies (``error_estimate`` NaN, ``level``
-    0)."""
+    """The models' entry point: :func:`converge` on ``level_for(NODES, shared, keep)`` (a
+    function returning ``solve(level, idx)`` for n-node panels, built with :func:`levels`,
+    to which it passes ``shared`` and ``keep``) to the error target ``tol`` (default
+    :data:`TOLERANCE`), or, with ``nodes``, one fixed rule of that many nodes per panel at
+    level 0, for convergence studies (``error_estimate`` NaN, ``level`` 0).  Both rules
+    share the batch's phases and turning points; for a single rocket ``powered`` holds the
+    :class:`Powered` its result came from (a dict by node count, not a per-row result: the
+    model keeps it apart, for :func:`single_powered`)."""
+    shared, keep = {}, ({} if rows == 1 else None)
     if nodes is None:
-        return converge(level_for(NODES), rows, describe, tol=tol,
-                        coarse=level_for(COARSE_NODES))
-    out = level_for(int(nodes))(0, np.arange(rows))
-    out["error_estimate"] = np.full(rows, np.nan)
-    out["level"] = np.zeros(rows, dtype=int)
+        out = converge(level_for(NODES, shared, keep), rows, describe, tol=tol,
+                       coarse=level_for(COARSE_NODES, shared, keep))
+    else:
+        out = level_for(int(nodes), shared, keep)(0, np.arange(rows))
+        out["error_estimate"] = np.full(rows, np.nan)
+        out["level"] = np.zeros(rows, dtype=int)
+    out["powered"] = keep or {}
     return out
+
+
+def single_powered(kept: dict, sol: dict, phases_for, nodes: int | None = None) -> Powered:
+    """The :class:`Powered` of a single rocket's result ``sol``: the one it came from,
+    from ``kept`` (what :func:`solve` returned as ``powered``), or, if that was not kept,
+    built again at its level."""
+    n = NODES if nodes is None else int(nodes)
+    pw = kept.get(n)
+    if pw is None or pw.t_b.shape[0] != 1:
+        pw = Powered(phases_for(np.array([0])), gauss_grid(n), int(sol["level"][0]))
+    return pw

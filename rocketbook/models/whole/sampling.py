@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from rocketbook.generated import drag as dr, water_jet as wj
+from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.flight import Event, Flight
-from rocketbook.models.water import PAPER, describe_rows, validate as validate_paper
-from rocketbook.models.batch import batch_rows
+from rocketbook.models.water import PAPER, validate as validate_paper
 from rocketbook.models.whole.coast import terminal_speed
 from rocketbook.models.whole.options import prepare, validate
 from rocketbook.models.whole.phases import AirPhase, TubePhase, WaterPhase
@@ -41,7 +41,7 @@ def segment_samples(seg, q, count):
 def flight(rocket, samples: int = 401, nodes=None, tolerance=None):
     """``WaterRocket.fly()`` with the whole flight's options: a :class:`rocketbook.Flight`."""
     q0 = single(rocket)
-    sol = solve(q0, describe_rows({k: q0[k] for k in rocket.params()}), keep=True,
+    sol = solve(q0, describe_rows({k: q0[k] for k in rocket.params()}, "WaterRocket"), keep=True,
                 nodes_fixed=nodes, tolerance=tolerance)
     q = prepare(q0)
     segs = sol["segments"]
