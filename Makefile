@@ -36,12 +36,12 @@ help:
 
 venv: $(READY)
 
-# The pinned packages (setuptools, the build backend, among them).
-$(STAMP): environment.txt
+# The pinned packages (setuptools, the build backend, among them), installed by uv with
+# pip's own configuration, or by pip if uv cannot (tools/bootstrap.py).
+$(STAMP): environment.txt tools/bootstrap.py
 	rm -rf $(VENV)
 	$(PYTHON3) -m venv $(VENV)
-	$(PY) -m pip install --upgrade pip
-	$(PY) -m pip install -r environment.txt
+	$(PYTHON3) tools/bootstrap.py $(PY) environment.txt
 	touch $(STAMP)
 
 # The package, editable, with no dependency resolved afresh; the chapters' kernel, its

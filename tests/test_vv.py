@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from rocketbook.validation import vv
+from rocketbook.validation.vv import registry
 
 FAST = ["closed-forms", "convergence", "ports", "references", "peer"]
 
@@ -109,7 +110,9 @@ def test_a_reading_explanation_needs_its_computation(monkeypatch):
 
 
 def test_registry_mechanics(monkeypatch):
-    monkeypatch.setattr(vv, "CHECKS", [])
+    # the registry's own list (vv.CHECKS is only another name for it): an empty catalogue,
+    # so that evaluate() runs the checks below and nothing else
+    monkeypatch.setattr(registry, "CHECKS", [])
 
     @vv.check(vv.CLOSED, "demo")
     def demo():
