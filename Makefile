@@ -16,6 +16,10 @@ export PYTHONHASHSEED := 0
 # `rocketbook` (or `python3`) can shadow the venv's own; use the new platformdirs paths.
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
+# Python writes its bytecode caches, whatever the caller's shell says: uv installs no .pyc
+# (tools/bootstrap.py), and every pytest worker and Sphinx build would otherwise compile the
+# same modules again, and pytest rewrite hypothesis' 76 modules in each worker.
+unexport PYTHONDONTWRITEBYTECODE
 # What the chapters' kernel sees is decided by tools/kernel.py, not by the caller's shell.
 
 .PHONY: all venv book book-ja pdf test test-fast fuzz lab codegen bench clean help

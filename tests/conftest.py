@@ -179,11 +179,25 @@ def pytest_xdist_make_scheduler(config, log):
             node.send_runtest_some([collection.index(nodeid)
                                     for nodeid, done in work_unit.items() if not done])
 
+        def _reschedule(self, node) -> None:
+            """More work for a node only when its last test is left: xdist's own rule
+            (two tests left) hands a second unit to a node that starts a unit of two long
+            tests (the PDF: 90 s), and that unit then waits at the end while the other
+            worker has nothing.  (A worker runs a test only once it knows the next one, or
+            is told to stop: so one test left, not none.)"""
+            if node.shutting_down:
+                return
+            if not self.workqueue:
+                node.shutdown()
+                return
+            if self._pending_of(self.assigned_work.get(node, {})) <= 1:
+                self._assign_work_unit(node)
+
         def mark_test_complete(self, node, item_index: int, duration: float = 0) -> None:
             super().mark_test_complete(node, item_index, duration)
             for other in self.nodes:
-                if other is not node and not self._pending_of(
-                        self.assigned_work.get(other, {})):
+                if other is not node and self._pending_of(
+                        self.assigned_work.get(other, {})) <= 1:
                     self._reschedule(other)
 
     return BookScheduling(config, log)

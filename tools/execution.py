@@ -20,7 +20,16 @@ import contextlib
 import fcntl
 import re
 import shutil
+import sys
 from pathlib import Path
+
+# jsonschema, which nbformat imports in every process that reads a notebook (each pytest
+# worker, each Sphinx build), imports rfc3987_syntax for the "iri" string format, and that
+# import compiles an Earley grammar: 1.9 s per process here.  No notebook schema uses the
+# format; without the module jsonschema leaves it unchecked, as when it is not installed.
+# (pytest imports this module, through tests/execution_cache.py, before nbval; book/conf.py
+# before MyST-NB.)
+sys.modules.setdefault("rfc3987_syntax", None)
 
 from kernel import fingerprint
 
