@@ -203,6 +203,39 @@ def pytest_xdist_make_scheduler(config, log):
     return BookScheduling(config, log)
 
 
+def _start_kernels_again_when_one_dies() -> None:
+    """nbval starts each chapter's kernel once and sends its stderr to /dev/null: a kernel
+    that dies while starting (seen once, on a fresh venv, with nothing on record to say
+    why) errors every cell of its chapter.  Here the kernel's stderr is kept, and a kernel
+    that dies is started again, up to twice, with a warning that quotes what it printed
+    (in the run's warnings summary); a third death fails the chapter as before."""
+    import tempfile
+    import warnings
+
+    from nbval import kernel as nbval_kernel
+
+    start = nbval_kernel.start_new_kernel
+
+    def start_with_retries(startup_timeout=60, kernel_name="python", **kwargs):
+        for attempt in range(1, 4):
+            log = tempfile.TemporaryFile("w+")
+            try:
+                return start(startup_timeout=startup_timeout, kernel_name=kernel_name,
+                             **dict(kwargs, stderr=log))
+            except RuntimeError:
+                log.seek(0)
+                said = log.read()[-3000:].strip() or "(nothing on its stderr)"
+                if attempt == 3:
+                    raise
+                warnings.warn(f"kernel {kernel_name!r} died while starting (attempt "
+                              f"{attempt} of 3), started again; it printed:\n{said}")
+
+    nbval_kernel.start_new_kernel = start_with_retries
+
+
+_start_kernels_again_when_one_dies()
+
+
 @pytest.fixture(scope="session")
 def repo_root() -> Path:
     return REPO_ROOT

@@ -131,7 +131,11 @@ def main(argv: list[str]) -> int:
     if argv[:1] == ["--install"]:
         print(f"installed kernel {KERNEL_NAME!r}: {install()}")
         return 0
-    return run([*_python_argv(), "-m", "ipykernel_launcher", *argv])
+    # IPython's input history in memory, not in the profile's SQLite file: every kernel
+    # shares the state directory, and kernels started at the same moment (the two pytest
+    # workers, Sphinx) would otherwise open and create that one database together
+    return run([*_python_argv(), "-m", "ipykernel_launcher",
+                "--HistoryManager.hist_file=:memory:", *argv])
 
 
 if __name__ == "__main__":
