@@ -134,7 +134,8 @@ def compare(program: str, workdir, **overrides) -> Comparison:
     """Run the listing in PC-BASIC and compare its printout with the port's (``overrides``
     go to the port only: a way to see this comparison fail)."""
     listing, port_run, tables = PROGRAMS[program]
-    text = basic.run_in_pcbasic(listing, workdir)
+    # chapter 15 runs WROCKET too: whichever comes second reads the other's printout
+    text = basic.run_in_pcbasic(listing, workdir, cache=True)
     converted = basic.pcbasic_listing(listing)
     using = _using(converted)
     printout = port_run(**overrides).printout
@@ -261,3 +262,22 @@ def test_every_field_agrees_to_the_last_printed_digit(comparison):
         n = comparison.count("one unit", table)
         assert n <= bound, (f"{comparison.program} {table}: {n} fields one unit off, more than "
                             f"{bound}\n{comparison.summary()}")
+
+
+def test_a_kept_printout_is_served_only_for_the_same_listing(tmp_path, monkeypatch):
+    """run_in_pcbasic(cache=True): the emulator runs once per listing; another listing
+    (one constant changed) runs again."""
+    monkeypatch.setattr(basic, "pcbasic_cache_dir", lambda: tmp_path / "kept")
+    runs = []
+
+    def emulator(program, workdir):
+        runs.append(program)
+        return f"printout {len(runs)}\n"
+    monkeypatch.setattr(basic, "_run_in_pcbasic", emulator)
+    first = basic.run_in_pcbasic(basic.WROCKET_BAS, tmp_path, cache=True)
+    again = basic.run_in_pcbasic(basic.WROCKET_BAS, tmp_path, cache=True)
+    assert first == again == "printout 1\n" and len(runs) == 1
+    changed = basic.WROCKET_BAS.replace("T0=300", "T0=301")
+    assert changed != basic.WROCKET_BAS
+    assert basic.run_in_pcbasic(changed, tmp_path, cache=True) == "printout 2\n"
+    assert basic.run_in_pcbasic(basic.WROCKET_BAS, tmp_path) == "printout 3\n"   # no cache

@@ -99,7 +99,7 @@ from rocketbook.models.flight import Event, Flight
 __all__ = ["wrocket", "grocket", "wrocket_run", "grocket_run", "wrocket_table", "grocket_table",
            "Run", "Printout", "Table", "BasicError", "print_using", "side_by_side", "WROCKET_BAS",
            "GROCKET_BAS", "REPAIRS", "WROCKET_DEFAULTS", "GROCKET_DEFAULTS", "pcbasic_listing",
-           "run_in_pcbasic"]
+           "run_in_pcbasic", "pcbasic_cache_dir"]
 
 WROCKET_DEFAULTS = dict(s=.00031 / 2, s1=.0064, p0=200000.0, pa=100000.0, m0=.06, l=.25, x0=.2,
                         h=1.4, row=1000.0, t0=300.0, dt=.0002, dim=5000, precision="single")
@@ -1258,7 +1258,59 @@ def pcbasic_listing(program: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def run_in_pcbasic(program: str, workdir) -> str:
+def pcbasic_cache_dir() -> "Path":
+    """Where :func:`run_in_pcbasic` keeps the printouts it has made (``cache=True``): a
+    directory of this user's in the system's temporary directory.  Chapter 15 and
+    tests/test_pcbasic.py run the same listing; the second is served the first's printout."""
+    import os
+    import tempfile
+    from pathlib import Path
+
+    return Path(tempfile.gettempdir()) / f"rocketbook-pcbasic-{os.getuid()}"
+
+
+def _pcbasic_key(listing: str) -> str:
+    """What decides a printout: the listing PC-BASIC runs, PC-BASIC's version, and the code
+    of this module that runs it."""
+    import hashlib
+    import inspect
+    from importlib.metadata import version
+
+    h = hashlib.sha256()
+    for part in (listing, version("pcbasic"), inspect.getsource(run_in_pcbasic),
+                 inspect.getsource(_run_in_pcbasic)):
+        h.update(part.encode() + b"\0")
+    return h.hexdigest()[:24]
+
+
+def run_in_pcbasic(program: str, workdir, cache: bool = False) -> str:
+    """What the repaired listing ``program`` prints in PC-BASIC (:func:`_run_in_pcbasic`,
+    in ``workdir``).  With ``cache``, a printout made before by the same listing, the same
+    PC-BASIC and this same code (:func:`_pcbasic_key`) is read from
+    :func:`pcbasic_cache_dir` instead of running the emulator again (about 13 s), and a new
+    one is kept there; a caller that finds another one running the same listing waits for
+    its printout."""
+    if not cache:
+        return _run_in_pcbasic(program, workdir)
+    import fcntl
+    import os
+
+    where = pcbasic_cache_dir()
+    where.mkdir(mode=0o700, exist_ok=True)
+    key = _pcbasic_key(pcbasic_listing(program))
+    kept = where / f"{key}.txt"
+    with open(where / f"{key}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if kept.is_file():
+            return kept.read_text(encoding="ascii")
+        text = _run_in_pcbasic(program, workdir)
+        part = where / f"{key}.{os.getpid()}.part"
+        part.write_text(text, encoding="ascii")
+        os.replace(part, kept)
+    return text
+
+
+def _run_in_pcbasic(program: str, workdir) -> str:
     """Run a repaired listing in PC-BASIC, headless; returns what the program printed.
 
     ``program`` is a repaired listing (``WROCKET_BAS``, ``GROCKET_BAS``), run as

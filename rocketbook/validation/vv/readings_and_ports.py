@@ -247,7 +247,7 @@ def pcbasic_apex_line():
         listing = getattr(basic, f"{program}_BAS")
         port = getattr(basic, f"{program.lower()}_run")().printout.apex
         with tempfile.TemporaryDirectory() as workdir:
-            text = basic.run_in_pcbasic(listing, workdir)
+            text = basic.run_in_pcbasic(listing, workdir, cache=True)
         expected = [ln.strip() for ln in port.splitlines() if ln.strip()]
         printed = [ln.strip() for ln in text.splitlines()]
         numbers = [re.sub(r"[^\x20-\x7e]", "", ln).strip() for ln in expected]
