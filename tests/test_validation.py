@@ -29,25 +29,25 @@ GAS_CAUSES.update(burn_time="the program's numerics",
                   burnout_height="the text differs from its own program")
 
 
-def port_best_fills():
-    fills = np.linspace(0.02, 0.9, 177)
-    best = []
-    for p0 in (2e5, 3e5, 4e5):
-        apex = []
-        for f in fills:
-            try:
-                apex.append(basic.wrocket(p0=p0, x0=0.25 * (1 - f)).apex.height)
-            except basic.BasicError:
-                apex.append(np.nan)
-        best.append(fills[int(np.nanargmax(apex))])
-    return best
-
-
 def test_water_causes():
-    port = readings.water_values(basic.wrocket(), port_best_fills())
+    best, _ = readings.port_best_fills(np.linspace(0.02, 0.9, 177))   # chapter 6's grid
+    port = readings.water_values(basic.wrocket(), best)
     accurate = readings.paper_water_values()
     causes = {k: readings.classify(r, port[k], accurate[k]) for k, r in paper.WATER_READINGS.items()}
     assert causes == WATER_CAUSES
+
+
+def test_the_port_stops_from_its_limit_fill_on():
+    """port_best_fills' limit: the listing stops there, and ran at the grid point before;
+    its best fill is one it ran at, below the limit."""
+    fills = np.linspace(0.02, 0.9, 23)
+    (best,), (limit,) = readings.port_best_fills(fills, pressures=(2e5,))
+    i = int(np.flatnonzero(fills == limit)[0])
+    x0 = paper.WATER["length"] * (1 - fills)
+    with pytest.raises(basic.BasicError):
+        basic.wrocket(p0=2e5, x0=x0[i])
+    assert basic.wrocket(p0=2e5, x0=x0[i - 1]).apex.height > 0
+    assert best < limit and best in fills
 
 
 def test_gas_causes():

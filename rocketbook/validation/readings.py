@@ -49,6 +49,30 @@ def best_fills(rocket, pressures=(2.0e5, 3.0e5, 4.0e5), fills=None):
     return fills[np.argmax(heights, axis=1)]
 
 
+def port_best_fills(fills, pressures=(2.0e5, 3.0e5, 4.0e5)) -> tuple[list, list]:
+    """The listed program's Fig. 8 (chapter 6): at each initial pressure, the water fraction
+    of the highest apex the port (``reference.basic.wrocket``, the paper's bottle) reaches
+    over the grid ``fills``, and the smallest fraction at which the listing stops with an
+    error (NaN if it never does): with much water the air falls to P_A before the water is
+    gone, and line 270 takes the SQR of a negative number ("Illegal function call")."""
+    from rocketbook.reference import basic
+
+    fills = np.asarray(fills, dtype=float)
+    length = paper.WATER["length"]
+    best, limit = [], []
+    for p0 in pressures:
+        apex = np.full(len(fills), np.nan)
+        for i, fill in enumerate(fills):
+            try:
+                apex[i] = basic.wrocket(p0=p0, x0=length * (1 - fill)).apex.height
+            except basic.BasicError:
+                pass                        # the listing stops: no apex
+        best.append(float(fills[int(np.nanargmax(apex))]))
+        stops = np.isnan(apex)
+        limit.append(float(fills[stops].min()) if stops.any() else np.nan)
+    return best, limit
+
+
 def paper_water_values() -> dict:
     """Book values of every §3 reading for the paper's own case (accurate model)."""
     import rocketbook as rb

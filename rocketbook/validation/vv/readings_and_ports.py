@@ -20,20 +20,10 @@ fractions; the best fractions agree to the 5 % the paper's "about" allows either
 @functools.lru_cache(maxsize=None)
 def paper_runs() -> dict:
     import rocketbook as rb
-    from rocketbook import paper
     from rocketbook.reference import basic
     from rocketbook.validation import readings
 
-    L = paper.WATER["length"]
-    best = []
-    for p0 in (2e5, 3e5, 4e5):
-        apex = []
-        for f in BEST_FILL_GRID:
-            try:
-                apex.append(basic.wrocket(p0=p0, x0=L * (1 - f)).apex.height)
-            except basic.BasicError:      # the listing stops ("Illegal function call")
-                apex.append(np.nan)
-        best.append(float(BEST_FILL_GRID[int(np.nanargmax(apex))]))
+    best, _ = readings.port_best_fills(BEST_FILL_GRID)
     port_w, port_g = basic.wrocket(), basic.grocket()
     return dict(
         port_w=port_w, port_g=port_g, accurate_w=rb.WaterRocket().fly(),
