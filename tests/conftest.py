@@ -82,8 +82,9 @@ executed (by nbval, into the execution cache), so no build runs a chapter again.
 HELD = (BUILT, JAPANESE, PRINTED)
 SLOWEST = ("test_properties.py", "test_pcbasic.py", "test_validation.py", "test_kernel.py",
            "test_vv.py")
-"""The test files that take longest (46, 33, 19, 17 and 9 s of one worker here), handed out
-first of the others, so that none is left running alone at the end of the run."""
+"""The test files that take longest (about 32, 13-28, 14, 14 and 10 s of one worker here;
+test_pcbasic.py is the shorter when chapter 15 has already run WROCKET in the emulator),
+handed out first of the others, so that none is left running alone at the end of the run."""
 
 
 def _unit(nodeid: str) -> str:
