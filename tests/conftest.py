@@ -219,17 +219,18 @@ def _start_kernels_again_when_one_dies() -> None:
 
     def start_with_retries(startup_timeout=60, kernel_name="python", **kwargs):
         for attempt in range(1, 4):
-            log = tempfile.TemporaryFile("w+")
-            try:
-                return start(startup_timeout=startup_timeout, kernel_name=kernel_name,
-                             **dict(kwargs, stderr=log))
-            except RuntimeError:
-                log.seek(0)
-                said = log.read()[-3000:].strip() or "(nothing on its stderr)"
-                if attempt == 3:
-                    raise
-                warnings.warn(f"kernel {kernel_name!r} died while starting (attempt "
-                              f"{attempt} of 3), started again; it printed:\n{said}")
+            # the kernel writes to its own copy of the descriptor: this one can be closed
+            with tempfile.TemporaryFile("w+") as log:
+                try:
+                    return start(startup_timeout=startup_timeout, kernel_name=kernel_name,
+                                 **dict(kwargs, stderr=log))
+                except RuntimeError:
+                    if attempt == 3:
+                        raise
+                    log.seek(0)
+                    said = log.read()[-3000:].strip() or "(nothing on its stderr)"
+            warnings.warn(f"kernel {kernel_name!r} died while starting (attempt "
+                          f"{attempt} of 3), started again; it printed:\n{said}")
 
     nbval_kernel.start_new_kernel = start_with_retries
 

@@ -12,6 +12,7 @@ import textwrap
 from pathlib import Path
 
 import nbformat
+import pytest
 
 import execution  # tools/
 import kernel     # tools/
@@ -185,3 +186,41 @@ def test_a_chapter_whose_figure_is_text_is_refused_and_not_cached(tmp_path):
     assert _cached(tmp_path / "cache") == 1
     page = (tmp_path / "html" / "chapter.html").read_text(encoding="utf-8")
     assert "<img" in page and "&lt;Figure size" not in page
+
+
+def test_a_kernel_that_dies_while_starting_is_started_again(monkeypatch):
+    """conftest's wrapper around nbval's kernel start: a death is retried with a warning
+    that quotes the kernel's stderr; a third death is an error."""
+    import conftest
+    from nbval import kernel as nbval_kernel
+
+    attempts = []
+
+    def dies_twice(startup_timeout=60, kernel_name="python", stderr=None, **kwargs):
+        attempts.append(kernel_name)
+        if len(attempts) <= 2:
+            stderr.write(f"port in use ({len(attempts)})\n")
+            stderr.flush()
+            raise RuntimeError("Kernel died before replying to kernel_info")
+        return "km", "kc"
+
+    monkeypatch.setattr(nbval_kernel, "start_new_kernel", dies_twice)
+    conftest._start_kernels_again_when_one_dies()
+    with pytest.warns(UserWarning) as said:
+        assert nbval_kernel.start_new_kernel(kernel_name="rocketbook") == ("km", "kc")
+    assert attempts == ["rocketbook"] * 3
+    assert [str(w.message).splitlines() for w in said] == [
+        [f"kernel 'rocketbook' died while starting (attempt {k} of 3), started again; "
+         "it printed:", f"port in use ({k})"] for k in (1, 2)]
+
+    def always_dies(startup_timeout=60, kernel_name="python", stderr=None, **kwargs):
+        attempts.append(kernel_name)
+        raise RuntimeError("Kernel died before replying to kernel_info")
+
+    attempts.clear()
+    monkeypatch.setattr(nbval_kernel, "start_new_kernel", always_dies)
+    conftest._start_kernels_again_when_one_dies()
+    with pytest.warns(UserWarning) as said, pytest.raises(RuntimeError, match="Kernel died"):
+        nbval_kernel.start_new_kernel(kernel_name="rocketbook")
+    assert len(attempts) == 3 and len(said) == 2
+    assert all("(nothing on its stderr)" in str(w.message) for w in said)
