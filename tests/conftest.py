@@ -155,11 +155,15 @@ def pytest_xdist_make_scheduler(config, log):
                 if scope.endswith(".ipynb"):
                     return scope
             chapters = [s for s in self.collection_scopes if s.endswith(".ipynb")]
-            if all(self._done(s) for s in chapters):
+            others = [s for s in queued if s not in HELD]
+            # Only builds left while chapters still run (a run of some chapters and a
+            # build): a worker holds its chapter's last cell until it is given more work,
+            # so waiting for every chapter would wait forever.  The build renders what is
+            # cached by then and executes the rest itself.
+            if all(self._done(s) for s in chapters) or not others:
                 for scope in HELD:
                     if scope in self.workqueue:
                         return scope
-            others = [s for s in queued if s not in HELD]
             slow = sorted((s for s in others if s.rsplit("/", 1)[-1] in SLOWEST),
                           key=lambda s: SLOWEST.index(s.rsplit("/", 1)[-1]))
             return (slow + others or [None])[0]
