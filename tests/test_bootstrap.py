@@ -1,5 +1,6 @@
 """tools/bootstrap.py: uv installs environment.txt from where pip's configuration says
 packages come from, and the pin it installs is environment.txt's."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -30,10 +31,10 @@ def test_a_pip_variable_wins_over_a_configuration_file(tmp_path):
     env = {"PIP_CONFIG_FILE": str(conf), "PIP_FIND_LINKS": "/from/the/variable",
            "PATH": "/usr/bin:/bin"}
     out = subprocess.run([sys.executable, "-c",
-                          "import sys; sys.path.insert(0, 'tools'); import bootstrap; "
-                          f"print(bootstrap.pip_settings({sys.executable!r}))"],
+                          "import json, sys; sys.path.insert(0, 'tools'); import bootstrap; "
+                          f"print(json.dumps(bootstrap.pip_settings({sys.executable!r})))"],
                          cwd=REPO, env=env, capture_output=True, text=True, check=True)
-    settings = eval(out.stdout)
+    settings = json.loads(out.stdout)
     assert settings["find-links"] == ["/from/the/variable"]
     assert settings["index-url"] == ["https://file/simple"]
 

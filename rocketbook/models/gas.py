@@ -172,31 +172,33 @@ def _state(r: dict, rho, choked, d=None):
     arrays."""
     _, gj, gf = _generated()
     choked = np.broadcast_to(choked, np.broadcast_shapes(np.shape(choked), np.shape(rho)))
+    gam, PA, R, m0, S = r["gamma"], r["p_atm"], r["R"], r["molar_mass"], r["nozzle_area"]
     with np.errstate(divide="ignore", invalid="ignore"):
-        P_ch = np.where(r["consistent_energy"], gf.blowdown_pressure_choked_consistent(P_0=r["p0"], gamma=r["gamma"],
-                                                                       rho=rho, rho_0=r["rho0"]),
-                        gf.blowdown_pressure_choked(P_0=r["p0"], P_A=r["p_atm"], gamma=r["gamma"], rho=rho,
+        P_ch = np.where(r["consistent_energy"],
+                        gf.blowdown_pressure_choked_consistent(P_0=r["p0"], gamma=gam, rho=rho,
+                                                               rho_0=r["rho0"]),
+                        gf.blowdown_pressure_choked(P_0=r["p0"], P_A=PA, gamma=gam, rho=rho,
                                                     rho_0=r["rho0"]))
-        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r["P_c"], gamma=r["gamma"], rho=rho,
-                                                         rho_c=r["rho_c"]), r["p_atm"])
+        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r["P_c"], gamma=gam, rho=rho,
+                                                         rho_c=r["rho_c"]), PA)
         P = np.where(choked, P_ch, P_sub)
         d = np.maximum(rho - r["rho_b"] if d is None else d, 0.0)
-        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=r["gamma"], rho=rho),
-                     gf.exit_velocity_near_burnout(P=P, gamma=r["gamma"], rho=rho, rho_b=r["rho_b"],
+        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=gam, rho=rho),
+                     gf.exit_velocity_near_burnout(P=P, gamma=gam, rho=rho, rho_b=r["rho_b"],
                                                    d_b=d))
-        rho_e = np.where(choked, gj.exit_density_choked(gamma=r["gamma"], rho=rho),
-                         gj.exit_density_subsonic(P=P, P_A=r["p_atm"], gamma=r["gamma"], rho=rho))
-        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=r["R"], gamma=r["gamma"], m_0=r["molar_mass"],
-                                                          rho=rho),
-                       gj.exit_temperature_subsonic(P=P, P_A=r["p_atm"], R=r["R"], gamma=r["gamma"], m_0=r["molar_mass"],
+        rho_e = np.where(choked, gj.exit_density_choked(gamma=gam, rho=rho),
+                         gj.exit_density_subsonic(P=P, P_A=PA, gamma=gam, rho=rho))
+        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=R, gamma=gam, m_0=m0, rho=rho),
+                       gj.exit_temperature_subsonic(P=P, P_A=PA, R=R, gamma=gam, m_0=m0,
                                                     rho=rho))
-    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=r["gamma"]), r["p_atm"])
+    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=gam), PA)
     v = np.where(np.isfinite(v), v, 0.0)
-    thrust = gf.momentum_thrust(S=r["nozzle_area"], rho_e=rho_e, v=v) + np.where(
-        r["pressure_thrust"], gf.pressure_thrust(P_A=r["p_atm"], P_e=P_e, S=r["nozzle_area"]), 0.0)
+    thrust = gf.momentum_thrust(S=S, rho_e=rho_e, v=v) + np.where(
+        r["pressure_thrust"], gf.pressure_thrust(P_A=PA, P_e=P_e, S=S), 0.0)
     return dict(P=P, v=v, rho_e=rho_e, T_e=T_e, P_e=P_e, thrust=thrust,
-                rate=gj.density_rate(S=r["nozzle_area"], V_0=r["volume"], rho_e=rho_e, v=v),
-                accel=gf.acceleration(F=thrust, M_0=r["dry_mass"], V_0=r["volume"], g=r["g"], rho=rho))
+                rate=gj.density_rate(S=S, V_0=r["volume"], rho_e=rho_e, v=v),
+                accel=gf.acceleration(F=thrust, M_0=r["dry_mass"], V_0=r["volume"], g=r["g"],
+                                      rho=rho))
 
 
 # --- the powered phase as phases over rho ---------------------------------------------------
