@@ -43,3 +43,15 @@ def test_single_page_has_every_chapter(pdf):
         number = nb.stem.split("-")[0].lstrip("0")
         assert re.search(rf"<h[1-3][^>]*>(Appendix )?{re.escape(number)} ·", html), (
             f"{nb.name} not in the single page")
+
+
+def test_the_only_pictures_printed_are_the_books_figures(pdf):
+    """Every raster image in the PDF is one of the book's figures: a box drawn with a drop
+    shadow was printed as a blurred JPEG mask per box (1,119 images for 61 figures, two
+    thirds of the file; rocketbook.css removes shadows in print)."""
+    path, _ = pdf
+    html = (BOOK_DIR / "_build" / "singlehtml" / "index.html").read_text(encoding="utf-8")
+    figures = len(re.findall(r"<img\b", html))
+    rasters = len(re.findall(rb"/Subtype\s*/Image\b", path.read_bytes()))
+    assert 0 < rasters <= figures, f"{rasters} raster images printed for {figures} figures"
+
