@@ -9,6 +9,10 @@ VENV    := .venv
 PY      := $(VENV)/bin/python
 STAMP   := $(VENV)/.rocketbook-stamp
 READY   := $(VENV)/.rocketbook-ready
+# The English HTML and single-page builds read the same sources with the same settings: they
+# share Sphinx's parsed pages (the second build reads none again; its output is the same as
+# on its own).  The Japanese edition (another language) and gettext keep their own.
+DOCTREES := book/_build/doctrees
 
 # Deterministic SymPy output (set iteration order) for every target.
 export PYTHONHASHSEED := 0
@@ -56,7 +60,7 @@ $(READY): $(STAMP) pyproject.toml tools/kernel.py
 	touch $(READY)
 
 book: $(READY)
-	$(PY) -m sphinx -W --keep-going -b html book book/_build/html
+	$(PY) -m sphinx -W --keep-going -b html -d $(DOCTREES) book book/_build/html
 	@echo
 	@echo "The book is built. Open: $(CURDIR)/book/_build/html/index.html"
 
@@ -76,7 +80,7 @@ book-ja: $(READY)
 # One PDF for printing: Sphinx's single-page HTML, printed by headless Chromium (Debian's
 # /usr/bin/chromium, as the browser tests use); math typeset by the build's own MathJax.
 pdf: $(READY)
-	$(PY) -m sphinx -W --keep-going -b singlehtml book book/_build/singlehtml
+	$(PY) -m sphinx -W --keep-going -b singlehtml -d $(DOCTREES) book book/_build/singlehtml
 	$(PY) tools/print_pdf.py book/_build/singlehtml book/_build/rocketbook.pdf
 	@echo "The PDF is built: $(CURDIR)/book/_build/rocketbook.pdf"
 

@@ -3,8 +3,8 @@
 - `repo_root`, `book_dir`: paths.
 - `notebooks`: the book's chapter notebooks (`book/*.ipynb`, sorted).
 - `built_book`: builds the HTML book once per test session, exactly as `make book` does
-  (`sphinx -W --keep-going -b html book book/_build/html`, so a later `make book` reuses the
-  execution cache), and returns a `BuiltBook` (html dir, exit code, log). The build itself is
+  (`sphinx -W --keep-going -b html -d book/_build/doctrees book book/_build/html`, so a later
+  `make book` reuses the execution cache and the parsed pages), and returns a `BuiltBook` (html dir, exit code, log). The build itself is
   asserted by tests/test_book.py; other tests that only need the pages use `built_html`,
   which fails at once if the build failed.
 
@@ -48,6 +48,7 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO_ROOT / "tools"))
 BOOK_DIR = Path(os.environ.get("ROCKETBOOK_BOOK_DIR", REPO_ROOT / "book")).resolve()
 HTML_DIR = BOOK_DIR / "_build" / "html"
+DOCTREES = BOOK_DIR / "_build" / "doctrees"     # the Makefile's DOCTREES
 
 
 @dataclasses.dataclass(frozen=True)
@@ -266,16 +267,22 @@ def sphinx(*args) -> subprocess.CompletedProcess:
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
 
 
+def english_build(builder: str, out: Path) -> subprocess.CompletedProcess:
+    """`make book`'s or `make pdf`'s Sphinx build (``html``, ``singlehtml``) into ``out``,
+    with the parsed pages they share (the Makefile's DOCTREES); one build at a time, even
+    across pytest-xdist workers, as two builds must not write the shared pages at once."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(BOOK_DIR / "_build" / ".build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        return sphinx("-b", builder, "-d", str(DOCTREES), str(BOOK_DIR), str(out))
+
+
 def _build_book() -> BuiltBook:
     """The HTML build, as `make book` runs it (the chapters' outputs from the execution
     cache: in `make test`, every chapter is in it by now)."""
-    HTML_DIR.parent.mkdir(parents=True, exist_ok=True)
-    # One build at a time, even across pytest-xdist workers.
-    with open(HTML_DIR.parent / ".build.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        start = time.monotonic()
-        proc = sphinx("-b", "html", str(BOOK_DIR), str(HTML_DIR))
-        seconds = time.monotonic() - start
+    start = time.monotonic()
+    proc = english_build("html", HTML_DIR)
+    seconds = time.monotonic() - start
     return BuiltBook(BOOK_DIR, HTML_DIR, proc.returncode, proc.stdout, seconds)
 
 

@@ -9,14 +9,15 @@ import sys
 
 import pytest
 
-from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks, sphinx
+from conftest import BOOK_DIR, REPO_ROOT, chapter_notebooks, english_build
 
 @pytest.fixture(scope="module")
 def pdf(chromium_path, tmp_path_factory):
-    """Exactly `make pdf`'s two steps: sphinx -b singlehtml (its own environment; the
-    chapters' outputs from the book's one execution cache), then tools/print_pdf.py."""
+    """Exactly `make pdf`'s two steps: sphinx -b singlehtml (the pages parsed once for it
+    and the HTML build; the chapters' outputs from the book's one execution cache), then
+    tools/print_pdf.py."""
     single = BOOK_DIR / "_build" / "singlehtml"
-    build = sphinx("-b", "singlehtml", str(BOOK_DIR), str(single))
+    build = english_build("singlehtml", single)
     assert build.returncode == 0, build.stdout[-3000:]
     env = dict(os.environ, PYTHONHASHSEED="0")
     out = tmp_path_factory.mktemp("pdf") / "rocketbook.pdf"
