@@ -95,3 +95,18 @@ def test_metrics_of_a_known_pulse():
     assert m.burn_time == pytest.approx(0.2, abs=2 / SAMPLE_RATE + stand.SMOOTHING)
     assert m.impulse == pytest.approx(20.0, rel=5e-3)
     assert m.impulse_above_threshold == pytest.approx(20.0, rel=5e-3)
+
+
+def test_share_of_gap_is_all_of_it_when_the_records_read_what_the_stand_reads():
+    """stand.share_of_gap: 1 where the measured impulse is the model's own reading on that
+    stand, 0 where it is the true impulse itself, and more than 1 on a stand that forgets
+    faster than the one the records were read on."""
+    firing = stand.static_firing(stand.standard_rocket())
+    true = np.trapezoid(firing.thrust, firing.t)
+    read = stand.metrics(firing.t, firing.reading(0.3)).impulse_above_threshold
+    assert read < true
+    one, faster = stand.share_of_gap(firing, [0.3, 0.2], true, read)
+    assert one == pytest.approx(1.0, rel=1e-12)
+    assert faster > 1
+    half_gap = true - 0.5 * (true - read)
+    assert stand.share_of_gap(firing, [0.3], true, half_gap)[0] == pytest.approx(2.0, rel=1e-9)

@@ -211,6 +211,16 @@ def static_firing(rocket, duration: float = 1.5, lead: float = 0.1,
     return StaticFiring(t=t, thrust=thrust, weight_change=weight, flight=f)
 
 
+def share_of_gap(firing, taus, true_impulse, measured_impulse) -> list[float]:
+    """Chapters 7 and 13: the share of a measured impulse's gap to the model's true impulse
+    that a first-order stand makes, for each time constant of ``taus``: the model's reading
+    on that stand, reduced as the records are (the impulse above ``THRESHOLD``), gives
+    (1 - I_read / I_true) / (1 - I_measured / I_true)."""
+    gap = 1 - measured_impulse / true_impulse
+    return [(1 - metrics(firing.t, firing.reading(tau)).impulse_above_threshold
+             / true_impulse) / gap for tau in taus]
+
+
 STANDARD_TEST = dict(gauge_pressure=40 * PSI, water_mass=1.0, ambient_pressure=83.4e3,
                      bottle_volume=0.002, bottle_diameter=0.105, throat_diameter=0.021,
                      T0=284.0)

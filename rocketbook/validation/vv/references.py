@@ -134,40 +134,23 @@ HODOGRAPH_ANGLES = (30.0, 45.0, 60.0, 75.0)
 
 @check(REFERENCES, "references")
 def hodograph_against_time_stepping():
-    """Chapters 9 and 11: the slanted coast's horizontal speed at the apex and the landing.
-    The model's coast is built on chapter 9's closed form u(θ), so both are checked against
-    whole_flight_solve_ivp, which steps the speed and the heading in time: the closed form
-    started from the reference's own burnout, and the model's speeds."""
+    """Chapters 9 and 11: the slanted coast's horizontal speed at the apex and the landing,
+    the closed form u(θ) and the model's, against whole_flight_solve_ivp
+    (``rocketbook.validation.hodograph``)."""
     import rocketbook as rb
-    from rocketbook.generated import drag as dr
-    from rocketbook.reference.whole_flight import whole_flight_solve_ivp
+    from rocketbook.validation.hodograph import horizontal_speed_gaps
 
-    closed, model = [], []
-    for angle in HODOGRAPH_ANGLES:
-        r = rb.WaterRocket(**HODOGRAPH_ROCKET, launch_angle=angle)
-        ref, f = whole_flight_solve_ivp(r), r.fly()
-        rho_a = r.p_atm * r.molar_mass / (r.R * r.T0)
-        v_t = dr.terminal_speed(A=r.bottle_area, C_D=r.drag_coefficient,
-                                M=ref["mass_end"], g=r.g, rho_a=rho_a)
-        th0 = np.arcsin(ref["burnout_velocity"] / ref["burnout_speed"])
-        u0 = ref["burnout_speed"] * np.cos(th0)
-        th_land = np.arcsin(ref["landing_velocity"] / ref["landing_speed"])
-        f_land = np.arcsin(f.landing.velocity / f.landing.speed)
-        for th, u_ref, u_model in (
-                (0.0, ref["apex_speed"], f.apex.speed),
-                (th_land, ref["landing_speed"] * np.cos(th_land),
-                 f.landing.speed * np.cos(f_land))):
-            closed.append(relative_error(dr.horizontal_speed(
-                g=r.g, theta=th, theta_0=th0, u_0=u0, v_t=v_t), u_ref))
-            model.append(relative_error(u_model, u_ref))
+    gaps = [horizontal_speed_gaps(rb.WaterRocket(**HODOGRAPH_ROCKET, launch_angle=angle))
+            for angle in HODOGRAPH_ANGLES]
+    closed, model = max(c for c, _ in gaps), max(m for _, m in gaps)
     angles = "/".join(f"{a:g}" for a in HODOGRAPH_ANGLES)
     where = link("11-distance", "Trajectories")
     return [row(f"hodograph u(θ) (ch. 9) from the reference's burnout vs "
                 f"whole_flight_solve_ivp: apex and landing at {angles}°", "relative 1e-8",
-                f"{max(closed):.0e}", within(max(closed), 1e-8), where),
+                f"{closed:.0e}", within(closed, 1e-8), where),
             row(f"the model's horizontal speed at the apex and the landing at {angles}° vs "
-                "whole_flight_solve_ivp", "relative 1e-8", f"{max(model):.0e}",
-                within(max(model), 1e-8), where)]
+                "whole_flight_solve_ivp", "relative 1e-8", f"{model:.0e}",
+                within(model, 1e-8), where)]
 
 
 @check(REFERENCES, "references")
