@@ -455,6 +455,30 @@ def _output_folder_per_builder(app) -> None:
     app.env.mystnb_config = app.env.mystnb_config.copy(output_folder=str(folder))
 
 
+def _explicit_link_text():
+    """MyST-Parser 5.2.0 renders an explicit link to another document's heading,
+    ``[text](doc.ipynb#anchor)``, with no text when the link's content is bare text, as in
+    a notebook's Markdown output (chapter 15's "where" column): its resolver copies
+    ``node[0].children``, and a Text node has none.  Wrapping the text in an inline before
+    it resolves keeps it (tests/test_book.py checks that no link is empty)."""
+    from docutils import nodes
+    from sphinx.addnodes import pending_xref
+    from sphinx.transforms.post_transforms import SphinxPostTransform
+
+    class KeepExplicitLinkText(SphinxPostTransform):
+        default_priority = 8            # before MyST's reference resolver (9)
+
+        def run(self, **kwargs):
+            for node in self.document.findall(pending_xref):
+                if (node.get("reftype") == "myst" and node.get("refexplicit")
+                        and node.children and isinstance(node[0], nodes.Text)):
+                    text = list(node.children)
+                    node.clear()
+                    node += nodes.inline("", "", *text)
+
+    return KeepExplicitLinkText
+
+
 def setup(app):
     _refuse_undrawn_figures()
     # after MyST-NB's own configuration (builder-inited, priority 500)
@@ -472,4 +496,5 @@ def setup(app):
     app.connect("doctree-resolved", titles_to_catalogue)
     # after Sphinx's own figure numbering (the toctree collector, priority 500)
     app.connect("env-get-updated", _exercise_numbers_per_chapter, priority=900)
+    app.add_post_transform(_explicit_link_text())
     return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -119,6 +119,18 @@ def test_no_page_shows_error_output(built_html):
     assert not bad, f"pages with error or stderr output: {bad}"
 
 
+def test_no_link_is_empty(built_html):
+    """Every cross-reference shows its text (MyST-Parser 5.2.0 dropped the text of the V&V
+    page's 89 links to chapter headings: book/conf.py, _explicit_link_text)."""
+    empty = {}
+    for page in built_html.pages():
+        n = len(re.findall(r'<span class="std std-(?:ref|doc)">\s*</span>',
+                           page.read_text(encoding="utf-8")))
+        if n:
+            empty[page.name] = n
+    assert not empty, f"links with no text: {empty}"
+
+
 def test_every_image_resolves(built_html):
     missing = []
     for page in built_html.pages():
