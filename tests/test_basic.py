@@ -135,6 +135,17 @@ def test_interpreter_errors_where_basic_stops():
     assert basic.wrocket(dt=2e-5, dim=None).burnout.t > 0
 
 
+@pytest.mark.parametrize("overrides", [{}, dict(p0=4e5, x0=0.1), dict(p0=3e5, x0=0.15, dt=1e-4)])
+def test_the_apex_alone_is_the_runs_apex(overrides):
+    """wrocket_apex, the sweep's shortcut, is the very number a whole run prints and
+    stores (the same statements, not a second implementation), and stops where it stops."""
+    assert basic.wrocket_apex(**overrides) == basic.wrocket(**overrides).apex.height
+    with pytest.raises(basic.BasicError, match="Illegal function call in 270"):
+        basic.wrocket_apex(x0=0.1)
+    with pytest.raises(TypeError, match="unknown override"):
+        basic.wrocket_apex(fill=0.3)
+
+
 # --- the runs with the listings' values ------------------------------------------------------
 
 @pytest.mark.parametrize("which", ["wrun", "grun"])

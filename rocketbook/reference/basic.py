@@ -96,7 +96,7 @@ import numpy as np
 
 from rocketbook.models.flight import Event, Flight
 
-__all__ = ["wrocket", "grocket", "wrocket_run", "grocket_run", "wrocket_table", "grocket_table",
+__all__ = ["wrocket", "wrocket_apex", "grocket", "wrocket_run", "grocket_run", "wrocket_table", "grocket_table",
            "Run", "Printout", "Table", "BasicError", "print_using", "side_by_side", "WROCKET_BAS",
            "GROCKET_BAS", "REPAIRS", "WROCKET_DEFAULTS", "GROCKET_DEFAULTS", "pcbasic_listing",
            "run_in_pcbasic", "pcbasic_cache_dir"]
@@ -899,6 +899,14 @@ def grocket_run(**overrides) -> Run:
 def wrocket(**overrides) -> Flight:
     """The port of 資料1 WROCKET.BAS: a :class:`Flight` (see :func:`wrocket_run`)."""
     return wrocket_run(**overrides).flight
+
+
+def wrocket_apex(**overrides) -> float:
+    """The apex height line 620 of WROCKET.BAS prints (XR+VR²/19.6), the same statements as
+    :func:`wrocket_run` without building its tables and series: for a sweep of the listing
+    (chapter 6's Fig. 8 from the program), two thirds of a run's cost.  Raises
+    :class:`BasicError` where the interpreter would stop."""
+    return float(_wrocket_program(**_overrides(WROCKET_DEFAULTS, overrides))["apex"][2])
 
 
 def grocket(**overrides) -> Flight:

@@ -51,9 +51,9 @@ def best_fills(rocket, pressures=(2.0e5, 3.0e5, 4.0e5), fills=None):
 
 def port_best_fills(fills, pressures=(2.0e5, 3.0e5, 4.0e5)) -> tuple[list, list]:
     """The listed program's Fig. 8 (chapter 6): at each initial pressure, the water fraction
-    of the highest apex the port (``reference.basic.wrocket``, the paper's bottle) reaches
-    over the grid ``fills``, and the smallest fraction at which the listing stops with an
-    error (NaN if it never does): with much water the air falls to P_A before the water is
+    of the highest apex the port (``reference.basic.wrocket_apex``, the paper's bottle)
+    reaches over the grid ``fills``, and the smallest fraction at which the listing stops
+    with an error (NaN if it never does): with much water the air falls to P_A before the water is
     gone, and line 270 takes the SQR of a negative number ("Illegal function call")."""
     from rocketbook.reference import basic
 
@@ -64,7 +64,7 @@ def port_best_fills(fills, pressures=(2.0e5, 3.0e5, 4.0e5)) -> tuple[list, list]
         apex = np.full(len(fills), np.nan)
         for i, fill in enumerate(fills):
             try:
-                apex[i] = basic.wrocket(p0=p0, x0=length * (1 - fill)).apex.height
+                apex[i] = basic.wrocket_apex(p0=p0, x0=length * (1 - fill))
             except basic.BasicError:
                 pass                        # the listing stops: no apex
         best.append(float(fills[int(np.nanargmax(apex))]))
