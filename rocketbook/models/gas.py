@@ -165,37 +165,78 @@ class GasRocket(Model):
 
 # --- the physics at a vessel density, per regime (all from the generated modules) ----------
 
+def _either(mask, when_true, when_false):
+    """``np.where(mask, when_true(), when_false())``, evaluating only the side(s) some row
+    takes: a batch is usually all one energy equation (its flag a plain bool, see
+    :func:`_state_rows`), so most calls compute one formula."""
+    if isinstance(mask, bool):
+        return when_true() if mask else when_false()
+    return np.where(mask, when_true(), when_false())
+
+
+def _state_rows(q: dict, idx=slice(None)) -> dict:
+    """The rows ``idx`` of the batch ``q`` as :func:`_state` reads them (columns), each flag
+    of :data:`_FLAGS` a plain bool when every row has the same."""
+    rows = batch_rows(q, idx, column=True)
+    for name in _FLAGS:
+        flag = rows[name]
+        if np.all(flag) or not np.any(flag):
+            rows[name] = bool(np.all(flag))
+    return rows
+
+
+def _state_choked(r: dict, rho) -> dict:
+    """The state of the choked regime at vessel density ``rho`` (see :func:`_state`)."""
+    _, gj, gf = _generated()
+    gam, PA, R, m0 = r["gamma"], r["p_atm"], r["R"], r["molar_mass"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        P = _either(r["consistent_energy"],
+                    lambda: gf.blowdown_pressure_choked_consistent(P_0=r["p0"], gamma=gam,
+                                                                   rho=rho, rho_0=r["rho0"]),
+                    lambda: gf.blowdown_pressure_choked(P_0=r["p0"], P_A=PA, gamma=gam,
+                                                        rho=rho, rho_0=r["rho0"]))
+        return dict(P=P, v=gj.exit_velocity_choked(P=P, gamma=gam, rho=rho),
+                    rho_e=gj.exit_density_choked(gamma=gam, rho=rho),
+                    T_e=gj.exit_temperature_choked(P=P, R=R, gamma=gam, m_0=m0, rho=rho),
+                    P_e=gj.exit_pressure_choked(P=P, gamma=gam))
+
+
+def _state_subsonic(r: dict, rho, d=None) -> dict:
+    """The state of the subsonic regime at vessel density ``rho`` (see :func:`_state`)."""
+    _, gj, gf = _generated()
+    gam, PA, R, m0 = r["gamma"], r["p_atm"], r["R"], r["molar_mass"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        P = np.maximum(gf.blowdown_pressure_subsonic(P_c=r["P_c"], gamma=gam, rho=rho,
+                                                     rho_c=r["rho_c"]), PA)
+        d = np.maximum(rho - r["rho_b"] if d is None else d, 0.0)
+        return dict(P=P, v=gf.exit_velocity_near_burnout(P=P, gamma=gam, rho=rho,
+                                                         rho_b=r["rho_b"], d_b=d),
+                    rho_e=gj.exit_density_subsonic(P=P, P_A=PA, gamma=gam, rho=rho),
+                    T_e=gj.exit_temperature_subsonic(P=P, P_A=PA, R=R, gamma=gam, m_0=m0,
+                                                     rho=rho),
+                    P_e=np.broadcast_to(PA, np.shape(P)))
+
+
 def _state(r: dict, rho, choked, d=None):
     """Vessel pressure and exit state at vessel density ``rho``; ``choked`` selects the regime
-    (an array broadcasting with ``rho``).  ``d`` = ρ - ρ_b where the caller knows it exactly
-    (the w map: d = w²), for the subsonic jet speed near the end of thrust.  Returns a dict of
-    arrays."""
+    (``True``/``False`` for a whole phase, or an array broadcasting with ``rho``).  ``d`` =
+    ρ - ρ_b where the caller knows it exactly (the w map: d = w²), for the subsonic jet
+    speed near the end of thrust.  Returns a dict of arrays."""
     _, gj, gf = _generated()
-    choked = np.broadcast_to(choked, np.broadcast_shapes(np.shape(choked), np.shape(rho)))
-    gam, PA, R, m0, S = r["gamma"], r["p_atm"], r["R"], r["molar_mass"], r["nozzle_area"]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        P_ch = np.where(r["consistent_energy"],
-                        gf.blowdown_pressure_choked_consistent(P_0=r["p0"], gamma=gam, rho=rho,
-                                                               rho_0=r["rho0"]),
-                        gf.blowdown_pressure_choked(P_0=r["p0"], P_A=PA, gamma=gam, rho=rho,
-                                                    rho_0=r["rho0"]))
-        P_sub = np.maximum(gf.blowdown_pressure_subsonic(P_c=r["P_c"], gamma=gam, rho=rho,
-                                                         rho_c=r["rho_c"]), PA)
-        P = np.where(choked, P_ch, P_sub)
-        d = np.maximum(rho - r["rho_b"] if d is None else d, 0.0)
-        v = np.where(choked, gj.exit_velocity_choked(P=P, gamma=gam, rho=rho),
-                     gf.exit_velocity_near_burnout(P=P, gamma=gam, rho=rho, rho_b=r["rho_b"],
-                                                   d_b=d))
-        rho_e = np.where(choked, gj.exit_density_choked(gamma=gam, rho=rho),
-                         gj.exit_density_subsonic(P=P, P_A=PA, gamma=gam, rho=rho))
-        T_e = np.where(choked, gj.exit_temperature_choked(P=P, R=R, gamma=gam, m_0=m0, rho=rho),
-                       gj.exit_temperature_subsonic(P=P, P_A=PA, R=R, gamma=gam, m_0=m0,
-                                                    rho=rho))
-    P_e = np.where(choked, gj.exit_pressure_choked(P=P, gamma=gam), PA)
-    v = np.where(np.isfinite(v), v, 0.0)
-    thrust = gf.momentum_thrust(S=S, rho_e=rho_e, v=v) + np.where(
-        r["pressure_thrust"], gf.pressure_thrust(P_A=PA, P_e=P_e, S=S), 0.0)
-    return dict(P=P, v=v, rho_e=rho_e, T_e=T_e, P_e=P_e, thrust=thrust,
+    if isinstance(choked, bool):                 # one regime: only its formulas
+        st = _state_choked(r, rho) if choked else _state_subsonic(r, rho, d)
+    else:
+        shape = np.broadcast_shapes(np.shape(choked), np.shape(rho))
+        ch, sub = _state_choked(r, rho), _state_subsonic(r, rho, d)
+        st = {k: np.where(choked, ch[k], sub[k]) for k in ch}
+        st["v"] = np.broadcast_to(st["v"], shape)
+    S = r["nozzle_area"]
+    v = np.where(np.isfinite(st["v"]), st["v"], 0.0)
+    rho_e = st["rho_e"]
+    thrust = gf.momentum_thrust(S=S, rho_e=rho_e, v=v) + _either(
+        r["pressure_thrust"], lambda: gf.pressure_thrust(P_A=r["p_atm"], P_e=st["P_e"], S=S),
+        lambda: 0.0)
+    return dict(st, v=v, thrust=thrust,
                 rate=gj.density_rate(S=S, V_0=r["volume"], rho_e=rho_e, v=v),
                 accel=gf.acceleration(F=thrust, M_0=r["dry_mass"], V_0=r["volume"], g=r["g"],
                                       rho=rho))
@@ -228,7 +269,7 @@ def _w_map(hi, lo, rho_b):
 def _phases(p, idx):
     """The powered phase of rockets ``idx`` in time order: pad (choked, subsonic), flight
     (choked, subsonic); the choked phases in ln ρ, cut into pieces of at most MAX_LOG_SPAN."""
-    rows = batch_rows(p, idx, column=True)
+    rows = _state_rows(p, idx)
     rho0, rho_c, rho_b, rho_l = (p[k][idx] for k in ("rho0", "rho_c", "rho_b", "rho_l"))
     span = np.log(rho0 / np.maximum(rho_c, np.finfo(float).tiny))
     pieces = max(1, int(np.ceil(np.max(span, initial=0.0) / MAX_LOG_SPAN)))
@@ -325,12 +366,12 @@ def _prepare(p):
     q = dict(p, rho0=rho0, rho_c=rho_c, rho_b=rho_b, P_c=P_c, vacuum=vacuum, choked0=choked0)
     # lift-off: where the net upward force first turns positive (at once, usually)
     nrow = len(P0)
-    start = _state(batch_rows(q, column=True), rho0[:, None], choked0[:, None])
+    start = _state(_state_rows(q), rho0[:, None], choked0[:, None])
     heavy = start["accel"][:, 0] <= 0
     rho_l = rho0.copy()
     lifts = np.ones(nrow, dtype=bool)
     if heavy.any():
-        sub = batch_rows(q, np.nonzero(heavy)[0], column=True)
+        sub = _state_rows(q, np.nonzero(heavy)[0])
 
         def accel(rs):
             return _state(sub, rs, rs > sub["rho_c"])["accel"]
@@ -387,7 +428,7 @@ def sample_flight(rocket: GasRocket, sol: dict, q: dict, samples: int, nodes) ->
     vacuum = bool(sol["vacuum"][0])
     in_burn = vacuum and int(panel[0]) >= 0
     d = pw.dense(samples, until=(int(panel[0]), float(s_top[0])) if in_burn else None)
-    rows = batch_rows(q, column=True)
+    rows = _state_rows(q)
     rho = d["q"][None, :]
     tags = np.array([ph.tag == "choked" for ph in phases])
     choked = tags[d["phase"]]

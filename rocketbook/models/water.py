@@ -167,10 +167,14 @@ def _phase(q, idx, a, b, pad):
     wa, wb = (np.where(use_w, w, 0.0) for w in square_root_ends(x_e, a2, b2, -1))
 
     every_w, no_w = bool(use_w.all()), not use_w.any()   # a batch is usually all one kind
+    # the map's w² at the σ base() saw last: state() is called at the same σ next, and
+    # needs w² again (d = x_e - x without rounding)
+    last = {"sigma": None, "w2": None}
 
     def base(s):
         if not no_w:
-            x_w, jac_w, _ = square_root_map(x_e, wa, wb, -1, s)
+            x_w, jac_w, last["w2"] = square_root_map(x_e, wa, wb, -1, s)
+            last["sigma"] = s
             if every_w:
                 return x_w, jac_w
         x_lin = a2 + (b2 - a2) * ((s + 1) / 2)
@@ -193,9 +197,13 @@ def _phase(q, idx, a, b, pad):
         speed = None
         if not none_finite:
             # d = x_e - x exactly: w² in the w map (x itself is rounded near x_e)
-            d = square_root_map(x_e, wa, wb, -1, s)[2]
-            if not every_w:
-                d = np.where(use_w, d, np.maximum(x_e_all - xs, 0.0))
+            if no_w:
+                d = np.maximum(x_e_all - xs, 0.0)
+            else:
+                d = last["w2"] if last["sigma"] is s else square_root_map(x_e, wa, wb, -1,
+                                                                          s)[2]
+                if not every_w:
+                    d = np.where(use_w, d, np.maximum(x_e_all - xs, 0.0))
             speed = wj.surface_speed_near_stop(P_A=r["p_atm"], S=r["nozzle_area"],
                                                S_1=r["bottle_area"], gamma=r["gamma"],
                                                rho=r["rho"], x=xs, d_e=d)
@@ -212,9 +220,13 @@ def _phase(q, idx, a, b, pad):
             L=r["length"], M_0=r["dry_mass"], S=r["nozzle_area"], S_1=r["bottle_area"],
             g=r["g"], rho=r["rho"], x=xs, xdot=speed)
 
-    left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx], q["use_w"][idx])
-    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight",
-                 empty=bool(np.all(a == b)))
+    empty = bool(np.all(a == b))
+    if empty:                                # no panels (no wait on the pad): none are near
+        left = right = np.full(len(a), np.inf)
+    else:
+        left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx],
+                                         q["use_w"][idx])
+    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight", empty=empty)
 
 
 def singular_distances(a, b, xe, xp, uw):

@@ -27,12 +27,28 @@ class GaussGrid:
         self.basis_int = basis_int
         self.cumulative = _leg.legvander(self.nodes, n) @ basis_int   # (n, n)
         self.cumulative_t = np.ascontiguousarray(self.cumulative.T)   # values @ cumulative_t
+        # barycentric weights of the nodes (Gauss-Legendre: (-1)^j sqrt((1 - x_j²) w_j)), for
+        # the interpolant at one point per row in a handful of array operations
+        self.barycentric = (-1.0) ** np.arange(n) * np.sqrt((1 - self.nodes**2) * self.weights)
 
     def running(self, points) -> np.ndarray:
         """Rows mapping values at the nodes to the running integral of their interpolant
         from -1 to each of ``points`` (a vector in [-1, 1]): shape (len(points), n)."""
         points = np.asarray(points, dtype=float)
         return _leg.legvander(points, self.n) @ self.basis_int
+
+    def at(self, s, *values) -> list:
+        """The interpolants of each of ``values`` (arrays (rows, n) at the nodes) at one
+        point ``s`` (rows,) per row, by the barycentric formula (stable at Gauss nodes; a
+        point on a node takes that node's value)."""
+        d = np.asarray(s, dtype=float)[:, None] - self.nodes
+        on_node = d == 0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            c = self.barycentric / d
+        if on_node.any():
+            c = np.where(on_node.any(axis=1)[:, None], on_node.astype(float), c)
+        den = c.sum(axis=1)
+        return [np.einsum("ij,ij->i", c, v) / den for v in values]
 
     def interpolation(self, points) -> np.ndarray:
         """Rows mapping values at the nodes to the interpolant at ``points`` (in [-1, 1]).
@@ -49,21 +65,30 @@ def falling_zero(values, derivative, grid):
     """σ where the interpolant of ``values`` (rows at the nodes) first falls through 0.
 
     Newton's method on the interpolants of the values and of their derivative d/dσ (also
-    given at the nodes), from the last node before the first non-positive one that follows
-    the largest value (from the last node if none is non-positive: the zero lies between it
-    and σ = 1); one σ per row.  Used for the highest point reached during a burn (V = 0).
+    given at the nodes), evaluated by :meth:`GaussGrid.at`, from the straight line between
+    the last node before the first non-positive one that follows the largest value and that
+    node (from the last node if none is non-positive: the zero lies between it and σ = 1);
+    one σ per row.  Used for the highest point reached during a burn (V = 0).
     """
     values = np.atleast_2d(values)
+    derivative = np.atleast_2d(derivative)
+    n = values.shape[-1]
     # the first non-positive node after the highest one (V may rise before it falls)
     top = np.argmax(values, axis=-1)
-    after = (values <= 0) & (np.arange(values.shape[-1]) >= top[:, None])
-    k = np.where(after.any(axis=-1), np.argmax(after, axis=-1), values.shape[-1])
-    s = grid.nodes[np.clip(k - 1, 0, values.shape[-1] - 1)]
-    c_val = grid.coefficients @ np.atleast_2d(values).T      # Legendre coefficients, (n, rows)
-    c_der = grid.coefficients @ np.atleast_2d(derivative).T
+    after = (values <= 0) & (np.arange(n) >= top[:, None])
+    k = np.where(after.any(axis=-1), np.argmax(after, axis=-1), n)
+    left = np.clip(k - 1, 0, n - 1)
+    right = np.minimum(k, n - 1)
+    s = grid.nodes[left]
+    v_l = np.take_along_axis(values, left[:, None], 1)[:, 0]
+    v_r = np.take_along_axis(values, right[:, None], 1)[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        line = s + (grid.nodes[right] - s) * v_l / (v_l - v_r)
+    s = np.where((right > left) & np.isfinite(line), line, s)
     for _ in range(40):
+        value, slope = grid.at(s, values, derivative)
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = _leg.legval(s, c_val, tensor=False) / _leg.legval(s, c_der, tensor=False)
+            step = value / slope
         step = np.where(np.isfinite(step), step, 0.0)
         s = np.clip(s - step, -1.0, 1.0)
         if np.all(np.abs(step) < 1e-15):
@@ -73,8 +98,14 @@ def falling_zero(values, derivative, grid):
 
 def running_integral_at(density, s, grid):
     """∫ density dσ from -1 to s, one s per row, from the density's values at the nodes."""
-    coef = _leg.legint(grid.coefficients @ np.atleast_2d(density).T, lbnd=-1)
-    return _leg.legval(s, coef, tensor=False)
+    return running_integrals_at(s, grid, density)[0]
+
+
+def running_integrals_at(s, grid, *densities) -> list:
+    """∫ density dσ from -1 to s (one s per row) for each of ``densities`` (rows, n): one
+    set of interpolation rows (:meth:`GaussGrid.running`) for them all."""
+    rows = grid.running(np.atleast_1d(s))
+    return [np.einsum("ij,ij->i", rows, np.atleast_2d(d)) for d in densities]
 
 
 @lru_cache(maxsize=None)

@@ -85,14 +85,13 @@ def estimate(coarse: dict, fine: dict) -> np.ndarray:
     """Largest relative difference of the :data:`QUANTITIES` between two results (rows,);
     NaN anywhere makes it NaN (never accepted)."""
     sc = scales(fine)
-    worst = np.zeros(len(fine["burnout_t"]))
-    for key in QUANTITIES:
-        diff = np.abs(np.asarray(fine[key], float) - np.asarray(coarse[key], float))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            rel = np.where(diff == 0, 0.0, diff / sc[key])
-        worst = np.fmax(worst, rel)
-        worst = np.where(np.isnan(fine[key]) | np.isnan(coarse[key]), np.nan, worst)
-    return worst
+    f, c, s = (np.array([d[key] for key in QUANTITIES], dtype=float)
+               for d in (fine, coarse, sc))
+    diff = np.abs(f - c)                                  # (quantity, row)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(diff == 0, 0.0, diff / s)
+    worst = np.fmax.reduce(rel, axis=0, initial=0.0)      # NaN only where every one is
+    return np.where((np.isnan(f) | np.isnan(c)).any(axis=0), np.nan, worst)
 
 
 def refine_rows(step, rows: int, tol: float, levels, fail) -> dict:
@@ -213,18 +212,31 @@ def levels(phases_for, g, lifts, nodes: int, extra=None, shared: dict | None = N
     for the whole batch, and reused at every level; pass the same dict ``shared`` to the
     levels of both rules (neither depends on the rule) to share them between the rules too.
     ``keep``, a dict, receives the last :class:`Powered` built under ``keep[nodes]`` (for a
-    single rocket: the one its result came from, which its sampled flight reuses)."""
+    single rocket: the one its result came from, which its sampled flight reuses).  At level
+    0 the rules sharing ``shared`` are built together (:meth:`Powered.rules`: one evaluation
+    of the model at all their nodes), each handed out on its own call."""
     grid = gauss_grid(nodes)
     shared = {} if shared is None else shared
     cuts = shared.setdefault("cuts", {})
+    # the rules that share these phases; at level 0 (where converge compares two rules on
+    # the same panels) one evaluation serves them all, and what the other rules get from
+    # it waits in `built` for their own call
+    rules = shared.setdefault("rules", {})
+    rules[nodes] = grid
+    built = shared.setdefault("built", {})
     rows = len(g)
     everyone = np.arange(rows)
 
+    def with_subsets(phases, idx):
+        for k, ph in enumerate(phases):      # the same phase for some of these rows
+            ph.subset = lambda ii, k=k: phases_for(idx[ii])[k]
+        return phases
+
     def phases_of(idx):
         if len(idx) != rows:
-            return phases_for(idx)
+            return with_subsets(phases_for(idx), idx)
         if "phases" not in shared:           # the whole batch (idx is every row, in order)
-            shared["phases"] = phases_for(everyone)
+            shared["phases"] = with_subsets(phases_for(everyone), everyone)
         return shared["phases"]
 
     def at_level(level, idx):
@@ -235,7 +247,14 @@ def levels(phases_for, g, lifts, nodes: int, extra=None, shared: dict | None = N
                     cuts[k] = turning_points(phases_of(everyone)[k],
                                              subset=lambda ii, k=k: phases_for(ii)[k])
                 ph.cuts = cuts[k] if len(idx) == rows else cuts[k][idx]
-        pw = Powered(phases, grid, level)
+        key = (level, idx.tobytes())
+        pw = built.pop((nodes,) + key, None)
+        if pw is None and level == 0 and len(rules) > 1:
+            for n, p in zip(rules, Powered.rules(phases, list(rules.values()), level)):
+                built[(n,) + key] = p
+            pw = built.pop((nodes,) + key)
+        elif pw is None:
+            pw = Powered(phases, grid, level)
         if keep is not None:
             keep[nodes] = pw
         gg = g[idx]

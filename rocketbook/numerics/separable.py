@@ -24,7 +24,8 @@ from typing import Callable
 
 import numpy as np
 
-from rocketbook.numerics.gauss import GaussGrid, falling_zero, running_integral_at
+from rocketbook.numerics.gauss import (GaussGrid, falling_zero, running_integral_at,
+                                       running_integrals_at)
 from rocketbook.numerics.panels import graded_edges, refine
 
 
@@ -41,6 +42,8 @@ class Phase:
     σ of its :func:`turning_points` when the model already knows them (they do not depend on
     the level of refinement), else they are found.  ``empty``: the phase is empty for every
     rocket of the batch (a == b: e.g. no wait on the pad), so it gets no panels at all.
+    ``subset(rows)``, if set, builds the same phase for the rows ``rows`` of the batch
+    (repeats allowed): :class:`Powered` then evaluates a batch's non-empty panels only.
     """
 
     base: Callable
@@ -52,6 +55,11 @@ class Phase:
     tag: object = None
     cuts: np.ndarray | None = None
     empty: bool = False
+    subset: Callable | None = None
+
+
+SECTIONS = 16
+"""How many equal parts :func:`turning_points` cuts a bracket into at each iteration."""
 
 
 def turning_points(phase: Phase, samples: int = 65, most: int = 3,
@@ -60,11 +68,14 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
 
     The velocity has its extrema there; used as panel edges, they give a short rise (a rocket
     that barely lifts off and falls back) panels of its own instead of a sliver of one that
-    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by the
-    Illinois variant of regula falsi (superlinear, and safe: the bracket always holds the
-    sign change), all of a batch at once; the first ``most`` are kept.  ``subset(rows)``, if
-    given, builds the same phase for some rows only, so that the iterations evaluate just
-    the rockets that have a sign change.
+    its nodes never see.  Sign changes between ``samples`` evenly spaced σ are located by
+    cutting each bracket into :data:`SECTIONS` equal parts at a time and keeping the first
+    part where the sign changes (safe: the bracket always holds the sign change; and each
+    iteration is one evaluation of the model for every bracket of a batch at once, so the
+    few iterations an edge needs cost a few calls, where bisection or regula falsi would need
+    one call per step); the first ``most`` are kept.  ``subset(rows)``, if given, builds the
+    same phase for some rows only, so that the iterations evaluate just the rockets that
+    have a sign change (when some have none).
     """
     s = np.linspace(-1.0, 1.0, samples)
     rows = len(phase.left)
@@ -79,33 +90,32 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     has = np.take_along_axis(change, order, 1)
     lo, hi = s[order], s[order + 1]
     f_lo = np.take_along_axis(a, order, 1)
-    f_hi = np.take_along_axis(a, order + 1, 1)
     sub = has.any(axis=1)                              # only rows with a sign change
-    lo, hi, f_lo, f_hi, has = lo[sub], hi[sub], f_lo[sub], f_hi[sub], has[sub]
-    side = np.zeros(lo.shape)
+    lo, hi, f_lo, has = lo[sub], hi[sub], f_lo[sub], has[sub]
     rows_sub = np.nonzero(sub)[0]
-    if subset is not None:
+    if subset is not None and len(rows_sub) < rows:
         part = subset(rows_sub)
         base_rows, rows_sub, rows = (part.base, part.state), np.arange(len(rows_sub)), \
             len(rows_sub)
     else:
         base_rows = phase.base, phase.state
+    frac = np.arange(1, SECTIONS) / SECTIONS
     for _ in range(iterations):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            m = np.where(has, (lo * f_hi - hi * f_lo) / (f_hi - f_lo), lo)
-        m = np.where(np.isfinite(m) & (m > lo) & (m < hi), m, 0.5 * (lo + hi))
-        f_m = _rows_accel(base_rows, rows_sub, rows, m)
-        left = np.sign(f_m) == np.sign(f_lo)             # the change is in [m, hi]
-        # Illinois: halve the stale end's value when the same end moves twice
-        f_hi = np.where(left & (side == 1), f_hi / 2, f_hi)
-        f_lo = np.where(~left & (side == -1), f_lo / 2, f_lo)
-        lo, f_lo = np.where(left, m, lo), np.where(left, f_m, f_lo)
-        hi, f_hi = np.where(left, hi, m), np.where(left, f_hi, f_m)
-        side = np.where(left, 1, -1)
         # an edge needs no exactness, only to be close on the scale of the rise it cuts off,
         # i.e. of its distance to the nearer end of the phase
-        if np.all(~has | (hi - lo <= np.maximum(1e-3 * np.minimum(1 + lo, 1 - hi), 1e-15))):
+        done = ~has | (hi - lo <= np.maximum(1e-3 * np.minimum(1 + lo, 1 - hi), 1e-15))
+        if np.all(done):
             break
+        m = lo[..., None] + (hi - lo)[..., None] * frac               # (r, most, parts-1)
+        f_m = _rows_accel(base_rows, rows_sub, rows, m.reshape(len(m), -1)).reshape(m.shape)
+        # every point before the first one whose sign differs from lo's keeps lo's sign
+        # (so f_lo's sign stays right): the change lies just before that point (or hi)
+        differs = np.sign(f_m) != np.sign(f_lo)[..., None]
+        first = np.where(differs.any(axis=-1), np.argmax(differs, axis=-1) + 1, SECTIONS)
+        points = np.concatenate([lo[..., None], m, hi[..., None]], axis=-1)
+        new_lo = np.take_along_axis(points, (first - 1)[..., None], -1)[..., 0]
+        new_hi = np.take_along_axis(points, first[..., None], -1)[..., 0]
+        lo, hi = np.where(done, lo, new_lo), np.where(done, hi, new_hi)
     out[sub] = np.where(has, 0.5 * (lo + hi), 1.0)
     return out
 
@@ -123,6 +133,82 @@ def _rows_accel(base_state, rows_sub, rows, sig):
         return np.nan_to_num(state(q, full)[1])[rows_sub]
 
 
+def _sample(phases, grids, level: int) -> list:
+    """The densities dt/dσ and dV/dσ of a powered phase (see :class:`Powered`) at the nodes
+    of each rule of ``grids`` on the phase's panels, refined ``level`` times: per rule
+    (dtds, dVds, lo, hi, pad, owner).  The model is evaluated once, at every rule's nodes
+    side by side."""
+    nodes = np.concatenate([g.nodes for g in grids])
+    split = np.cumsum([g.n for g in grids])[:-1]
+    parts = [{key: [] for key in ("dtds", "dVds", "lo", "hi")} for _ in grids]
+    pad, owner = [], []
+    for k, ph in enumerate(phases):
+        if ph.empty:                     # no panels: it contributes nothing
+            continue
+        edges = graded_edges(ph.left, ph.right, ph.pieces)
+        if not ph.pad:                   # the extrema of V are panel edges too
+            cuts = turning_points(ph) if ph.cuts is None else ph.cuts
+            edges = np.sort(np.concatenate([edges, cuts], axis=1), axis=1)
+        # a panel empty for every rocket of the batch (a repeated edge) costs without
+        # contributing: drop it (the edges stay consecutive, since it was empty)
+        keep = np.any(np.diff(edges, axis=1) > 0, axis=0)
+        keep[0] |= not keep.any()
+        edges = np.concatenate([edges[:, :1], edges[:, 1:][:, keep]], axis=1)
+        edges = refine(edges, level)
+        lo, hi = edges[:, :-1], edges[:, 1:]
+        s = lo[..., None] + (hi - lo)[..., None] * (nodes + 1) / 2      # (rows, P, n)
+        dtds, dVds = _densities(ph, s, lo, hi)
+        rows, panels, n = s.shape
+        for part, t_rule, v_rule in zip(parts, np.split(dtds, split, axis=-1),
+                                        np.split(dVds, split, axis=-1)):
+            # contiguous, as one rule's own evaluation would give them to the products
+            for key, value in (("dtds", np.ascontiguousarray(t_rule)),
+                               ("dVds", np.ascontiguousarray(v_rule)), ("lo", lo),
+                               ("hi", hi)):
+                part[key].append(value)
+        pad += [ph.pad] * panels
+        owner += [k] * panels
+    pad, owner = np.array(pad, dtype=bool), np.array(owner)
+    return [(*(np.concatenate(part[key], axis=1) for key in ("dtds", "dVds", "lo", "hi")),
+             pad, owner) for part in parts]
+
+
+COMPACT = 0.8
+"""A batch's panels are evaluated without its empty ones (gathered into a batch of their
+own, :func:`_densities`) when at most this share of them is non-empty."""
+
+
+def _densities(ph, s, lo, hi):
+    """dt/dσ and dV/dσ of phase ``ph`` at the σ ``s`` (rows, P, n) of its panels ``lo``-``hi``
+    (rows, P); 0 on an empty panel.  A batch shares one number of panels, so a row with
+    fewer has empty ones (repeated edges): with ``ph.subset`` those are left out of the
+    model's evaluation when they are many (:data:`COMPACT`)."""
+    full = hi > lo
+    count = int(np.count_nonzero(full))
+    if ph.subset is None or len(s) == 1 or count > COMPACT * full.size:
+        return _densities_at(ph, s, lo, hi)
+    r, p = np.nonzero(full)
+    dtds, dVds = np.zeros(s.shape), np.zeros(s.shape)
+    if count:                                   # one row of its own per non-empty panel
+        t, v = _densities_at(ph.subset(r), s[r, p][:, None, :], lo[r, p][:, None],
+                             hi[r, p][:, None])
+        dtds[r, p], dVds[r, p] = t[:, 0], v[:, 0]
+    return dtds, dVds
+
+
+def _densities_at(ph, s, lo, hi):
+    rows, panels, n = s.shape
+    sig = s.reshape(rows, panels * n)
+    q, dq = ph.base(sig)
+    jac = dq.reshape(s.shape) * ((hi - lo) / 2)[..., None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rate, accel = ph.state(q, sig)
+        dtds = np.where(jac == 0, 0.0, jac / rate.reshape(s.shape))
+    if ph.pad:
+        return dtds, np.zeros_like(dtds)
+    return dtds, np.where(dtds == 0, 0.0, accel.reshape(s.shape) * dtds)
+
+
 class Powered:
     """The nested integrals t, V, X of a powered phase over its panels (see module docstring).
 
@@ -132,47 +218,15 @@ class Powered:
     ``X_b``.
     """
 
-    def __init__(self, phases, grid: GaussGrid, level: int = 0):
+    def __init__(self, phases, grid: GaussGrid, level: int = 0, _sampled=None):
         self.phases, self.grid = phases, grid
-        parts = {key: [] for key in ("dtds", "dVds", "lo", "hi")}
-        pad, owner = [], []
-        for k, ph in enumerate(phases):
-            if ph.empty:                     # no panels: it contributes nothing
-                continue
-            edges = graded_edges(ph.left, ph.right, ph.pieces)
-            if not ph.pad:                   # the extrema of V are panel edges too
-                cuts = turning_points(ph) if ph.cuts is None else ph.cuts
-                edges = np.sort(np.concatenate([edges, cuts], axis=1), axis=1)
-            # a panel empty for every rocket of the batch (a repeated edge) costs without
-            # contributing: drop it (the edges stay consecutive, since it was empty)
-            keep = np.any(np.diff(edges, axis=1) > 0, axis=0)
-            keep[0] |= not keep.any()
-            edges = np.concatenate([edges[:, :1], edges[:, 1:][:, keep]], axis=1)
-            edges = refine(edges, level)
-            lo, hi = edges[:, :-1], edges[:, 1:]
-            s = lo[..., None] + (hi - lo)[..., None] * (grid.nodes + 1) / 2   # (rows, P, n)
-            rows, panels, n = s.shape
-            sig = s.reshape(rows, panels * n)
-            q, dq = ph.base(sig)
-            jac = dq.reshape(s.shape) * ((hi - lo) / 2)[..., None]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                rate, accel = ph.state(q, sig)
-                dtds = np.where(jac == 0, 0.0, jac / rate.reshape(s.shape))
-            if ph.pad:
-                dVds = np.zeros_like(dtds)
-            else:
-                dVds = np.where(dtds == 0, 0.0, accel.reshape(s.shape) * dtds)
-            for key, value in (("dtds", dtds), ("dVds", dVds), ("lo", lo), ("hi", hi)):
-                parts[key].append(value)
-            pad += [ph.pad] * panels
-            owner += [k] * panels
-        self.dtds, self.dVds = (np.concatenate(parts[key], axis=1) for key in ("dtds", "dVds"))
-        self.lo, self.hi = (np.concatenate(parts[key], axis=1) for key in ("lo", "hi"))
-        self.pad = np.array(pad, dtype=bool)
-        self.owner = np.array(owner)
+        if _sampled is None:
+            (_sampled,) = _sample(phases, (grid,), level)
+        self.dtds, self.dVds, self.lo, self.hi, self.pad, self.owner = _sampled
         w = grid.weights
         dt = self.dtds @ w
         dV = self.dVds @ w
+        self.dt = dt                         # (rows, P): each panel's duration
         self.t_start = np.cumsum(dt, axis=1) - dt
         self.V_start = np.cumsum(dV, axis=1) - dV
         self.V_nodes = self.V_start[..., None] + self.dVds @ grid.cumulative_t
@@ -185,9 +239,18 @@ class Powered:
         self.V_scale = np.abs(dV).sum(axis=1)
         self.X_scale = np.abs(dX).sum(axis=1)
 
+    @classmethod
+    def rules(cls, phases, grids, level: int = 0) -> list:
+        """One :class:`Powered` per rule of ``grids`` on the same panels, from one
+        evaluation of the integrands at all their nodes together: the two results an error
+        estimate compares cost one set of model calls, not two (the panels, and so the
+        integrands at each node, do not depend on the rule)."""
+        return [cls(phases, g, level, sampled)
+                for g, sampled in zip(grids, _sample(phases, grids, level))]
+
     def duration(self, phase: int) -> np.ndarray:
         """Time spent in phase number ``phase`` (rows,)."""
-        return ((self.dtds @ self.grid.weights) * (self.owner == phase)).sum(axis=1)
+        return (self.dt * (self.owner == phase)).sum(axis=1)
 
     def apex(self, g, lifts):
         """(apex_t, apex_height, panel, s) per row: the highest point of the flight.
@@ -209,10 +272,9 @@ class Powered:
         rows, panels = np.nonzero(cross)
         if rows.size:
             s = falling_zero(self.V_nodes[rows, panels], self.dVds[rows, panels], grid)
-            h = self.X_start[rows, panels] + running_integral_at(
-                self.dXds[rows, panels], s, grid)
-            t = self.t_start[rows, panels] + running_integral_at(
-                self.dtds[rows, panels], s, grid)
+            dh, dt = running_integrals_at(s, grid, self.dXds[rows, panels],
+                                          self.dtds[rows, panels])
+            h, t = self.X_start[rows, panels] + dh, self.t_start[rows, panels] + dt
             for i in np.argsort(h, kind="stable"):            # the highest one wins
                 r = rows[i]
                 if h[i] > apex_h[r]:

@@ -34,6 +34,9 @@ def is_paper(p: dict) -> bool:
         if default is None:
             if value is not None:
                 return False
+        elif isinstance(value, (bool, int, float)):     # a single rocket's field
+            if float(value) != float(default):
+                return False
         elif np.any(np.asarray(value, dtype=float) != float(default)):
             return False
     return True
