@@ -137,9 +137,11 @@ def quadrature(F: np.ndarray, half: np.ndarray, grid) -> np.ndarray:
 def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     """Running integrals of the node derivatives G (rows, panels, n, k) from y0 (rows, k):
     the values at the nodes (rows, panels, n, k), at the panel starts (rows, panels, k) and at
-    the end of the phase (rows, k)."""
+    the end of the phase (rows, k).  ``half`` None: G holds the panels' half-widths already
+    (dY/dσ times each panel's half-width, as picard's ``scaled`` derivatives give it)."""
     rows, panels, n, k = G.shape
-    G = G * half[..., None, None]
+    if half is not None:
+        G = G * half[..., None, None]
     local, totals = _by_rule(grid, _panel_integrals, G)
     ends = y0[:, None, :] + np.cumsum(totals, axis=1)
     starts = ends - totals
@@ -175,7 +177,8 @@ change by at least 30 %) before falling back to panel by panel."""
 
 
 def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray,
-           describe=None, sequential: bool = False, tol: float | None = None):
+           describe=None, sequential: bool = False, tol: float | None = None,
+           scaled: bool = False):
     """Solve Y' = derivative(Y, p) (d/dσ, at the nodes) from y0 (rows, k) by Picard
     iteration: over the whole phase at once (p is None: Y holds every panel), which needs
     the fewest array operations and converges whenever the phase is short against the
@@ -183,6 +186,8 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
     panel (p the panel, Y its nodes), the Gauss-Legendre Runge-Kutta step solved by fixed
     point, which converges whenever each panel is.
 
+    ``scaled``: ``derivative`` returns dY/dσ times each panel's half-width (the product a
+    caller can fold into factors it computes once, instead of one more pass per sweep).
     ``tol``: the fixed point's relative tolerance (default ``PICARD_TOL``; a caller that
     needs fewer digits asks for fewer sweeps).
     ``floor`` (rows, k): the smallest scale each component is judged against.  Returns the
@@ -198,10 +203,13 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
         scale, last = None, np.inf
         with np.errstate(all="ignore"):
             for sweep in range(GLOBAL_SWEEPS):
-                new, starts, end = accumulate(derivative(Y, None), y0, half, grid)
+                new, starts, end = accumulate(derivative(Y, None), y0,
+                                              None if scaled else half, grid)
                 if scale is None:
                     scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
-                worst = float(np.max(np.abs(new - Y) / scale))
+                # (each row's largest change, then over its scale: the same number, as
+                # division by a positive scale keeps the order, with one pass less)
+                worst = float(np.max(np.abs(new - Y).max(axis=(1, 2), keepdims=True) / scale))
                 Y = new
                 if worst <= tol:
                     return Y, starts, end
@@ -224,7 +232,7 @@ def picard(derivative, y0: np.ndarray, half: np.ndarray, grid, floor: np.ndarray
         Yp = np.broadcast_to(y[:, None, None, :], (rows, 1, grid.n, k))
         scale = None
         for _ in range(PICARD_MAX):
-            new, _, end = accumulate(derivative(Yp, p), y, h, grid)
+            new, _, end = accumulate(derivative(Yp, p), y, None if scaled else h, grid)
             if scale is None:
                 scale = np.maximum(np.abs(new).max(axis=(1, 2)), floor)[:, None, None, :]
             ok = np.abs(new - Yp) <= tol * scale

@@ -14,6 +14,10 @@ from rocketbook.numerics.collocation import (accumulate, first_root, interpolate
 from rocketbook.numerics.gauss import first_crossing
 from rocketbook.numerics.panels import refine
 
+# motion() copies the passive components X_ .. WD as one block
+if (X_, H_, S_, WT, WD) != tuple(range(X_, WD + 1)):
+    raise ImportError("models.whole.state: X_, H_, S_, WT, WD must be consecutive")
+
 MAX_TURNS = 4           # sign changes of the speed on a held heading within one phase
 
 
@@ -116,7 +120,7 @@ def motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
         cos = np.where(vertical, 0.0, np.cos(th))
         return sin, cos
 
-    def derivative(Y, p):
+    def general_derivative(Y, p):
         V = Y[..., 0]
         th = None if upright else Y[..., 1]
         sl = slice(None) if p is None else slice(p, p + 1)
@@ -136,10 +140,29 @@ def motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
             dth = np.where(turning, -g * cos / V * ts, 0.0)
         return np.stack([dV, dth], axis=-1)
 
+    scaled = upright and not dependent
+    if scaled:
+        # dV/dσ = (T/m - g sinθ)·t_σ - (sgn·k/m)·t_σ·V²: with the rates fixed and the heading
+        # held, two node arrays fixed over the sweeps (the panels' half-widths in them, see
+        # picard's `scaled`), and each sweep one product and a sum
+        h3 = half[..., None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            lin = (thrust / m - g * sin_held) * t_sig * h3
+            quad = (sgn * k / m) * t_sig * h3
+        if any_pad:
+            lin, quad = np.where(pad3, 0.0, lin), np.where(pad3, 0.0, quad)
+
+        def derivative(Y, p):
+            sl = slice(None) if p is None else slice(p, p + 1)
+            V = Y[..., 0]
+            return (lin[:, sl] - quad[:, sl] * V * V)[..., None]
+    else:
+        derivative = general_derivative
+
     floor = np.stack([np.maximum(np.abs(y0[:, V_]), (r["g"] * 1e-3)), np.ones(rows)], axis=1)
     cols = [V_] if upright else [V_, TH]
     Y, _, end = picard(derivative, y0[:, cols], half, grid, floor[:, :len(cols)], describe,
-                       tol=r.get("picard_tol"))
+                       tol=r.get("picard_tol"), scaled=scaled)
     V = Y[..., 0]
     th = np.broadcast_to(th_held, V.shape) if upright else Y[..., 1]
     end = end if not upright else np.stack([end[:, 0], y0[:, TH]], axis=1)
@@ -148,16 +171,24 @@ def motion(phase, r, a, b, y0, pad, free, level, grid, describe, sign=None):
     sin, cos = kinematics(V, th)
     sin, cos = np.broadcast_to(sin, V.shape), np.broadcast_to(cos, V.shape)
     # S is the distance along the heading (signed: a rocket may slide back down its rail)
-    passive = np.stack([t_sig, V * cos * t_sig, V * sin * t_sig, V * t_sig,
-                        thrust * V * t_sig, sgn * k * V**3 * t_sig], axis=-1)
+    # (stacked components first and viewed nodes last, as accumulate lays them out for its
+    # one matrix product: no transposing copy there)
+    Vt = V * t_sig
+    passive = np.stack([t_sig, Vt * cos, Vt * sin, Vt, thrust * Vt, sgn * k * V * V * Vt],
+                       axis=2).swapaxes(2, 3)
     cols = [T_, X_, H_, S_, WT, WD]
     Pn, _, pend = accumulate(passive, y0[:, cols], half, grid)
     y = y0.copy()
     y[:, V_], y[:, TH] = end[:, 0], end[:, 1]
     y[:, cols] = pend
-    state = np.zeros(Y.shape[:3] + (K_STATE,))
+    # the nodes last in memory, each component one block (as accumulate returns Pn): the
+    # copies below are block copies, and a component's series is contiguous for its users
+    memory = np.empty(Y.shape[:2] + (K_STATE, Y.shape[2]))
+    state = memory.swapaxes(2, 3)
     state[..., V_], state[..., TH] = V, th
-    state[..., cols] = Pn
+    Pn_blocks = Pn.swapaxes(2, 3)
+    memory[:, :, T_] = Pn_blocks[:, :, 0]
+    memory[:, :, X_:WD + 1] = Pn_blocks[:, :, 1:]        # X_, H_, S_, WT, WD: consecutive
     seg = dict(phase=phase.name, edges=edges, Y=state, start=y0.copy(), end=y.copy(), grid=grid,
                a=a, b=b, pad=pad, free=free, thrust=thrust, mass=m, extra=extra,
                sign=sgn[:, 0, 0])
