@@ -120,8 +120,14 @@ def nodes(edges: np.ndarray, grid) -> tuple[np.ndarray, np.ndarray]:
     (rows, panels)."""
     half = (edges[:, 1:] - edges[:, :-1]) / 2
     mid = (edges[:, 1:] + edges[:, :-1]) / 2
-    return _by_rule(grid, lambda rule, m, h: m[..., None] + h[..., None] * rule.nodes,
-                    mid, half), half
+    if not isinstance(grid, PairedRule):
+        return mid[..., None] + half[..., None] * grid.nodes, half
+    sig = np.empty(half.shape + (grid.n,))          # each rule's rows in place, not joined
+    c = grid.split
+    for rule, sl in ((grid.first, slice(0, c)), (grid.second, slice(c, None))):
+        np.multiply(half[sl, :, None], rule.nodes, out=sig[sl])
+        sig[sl] += mid[sl, :, None]
+    return sig, half
 
 
 def quadrature(F: np.ndarray, half: np.ndarray, grid) -> np.ndarray:
@@ -142,33 +148,39 @@ def accumulate(G: np.ndarray, y0: np.ndarray, half: np.ndarray, grid):
     rows, panels, n, k = G.shape
     if half is not None:
         G = G * half[..., None, None]
-    local, totals = _by_rule(grid, _panel_integrals, G)
+    # nodes last in memory, each component one block: one matrix product for every row,
+    # panel and component, written in place for each rule's rows (no joining copies)
+    blocks = np.empty((rows, panels, k, n))
+    totals = np.empty((rows, panels, k))
+    flat = np.ascontiguousarray(G.swapaxes(2, 3))       # no copy if laid out so already
+    if isinstance(grid, PairedRule):
+        c = grid.split
+        parts = ((grid.first, slice(0, c)), (grid.second, slice(c, rows)))
+    else:
+        parts = ((grid, slice(0, rows)),)
+    for rule, sl in parts:
+        _panel_integrals(rule, flat[sl], blocks[sl], totals[sl])
+    local = blocks.swapaxes(2, 3)
     ends = y0[:, None, :] + np.cumsum(totals, axis=1)
     starts = ends - totals
     local += starts[:, :, None, :]
     return local, starts, ends[:, -1, :]
 
 
-def _panel_integrals(grid, G):
-    """The integrals of G (rows, panels, n, k; the panels' half-widths included) from each
-    panel's start to its nodes, and over each whole panel (rows, panels, k)."""
-    rows, panels, n, k = G.shape
-    if k == 1:
-        g = G[..., 0]
-        local, total = (g @ grid.cumulative_t)[..., None], (g @ grid.weights)[..., None]
-    else:
-        # nodes last: one matrix product for every row, panel and component (the copy that
-        # swaps the last two axes moves less than one putting the nodes first, and the
-        # product's result comes back as a view)
-        flat = np.ascontiguousarray(G.swapaxes(2, 3)).reshape(-1, n)
-        local = (flat @ grid.cumulative_t).reshape(rows, panels, k, n).swapaxes(2, 3)
-        total = (flat @ grid.weights).reshape(rows, panels, k)
+def _panel_integrals(grid, flat, blocks, totals):
+    """Into ``blocks`` (rows, panels, k, n) and ``totals`` (rows, panels, k): the integrals of
+    ``flat`` (rows, panels, k, n: the derivatives, nodes last, the panels' half-widths
+    included) from each panel's start to its nodes, and over each whole panel."""
+    n = flat.shape[-1]
+    if not flat.size:
+        return
+    np.matmul(flat.reshape(-1, n), grid.cumulative_t, out=blocks.reshape(-1, n))
+    np.matmul(flat.reshape(-1, n), grid.weights, out=totals.reshape(-1))
     if isinstance(grid, PaddedRule):
         # The repeated slots hold the last node's integral by construction: copied, since
         # the product computes each slot's row of equal coefficients in an order the BLAS
         # kernel chooses (on some CPUs an ulp apart), and first_root must see no new value.
-        local[:, :, grid.m:, :] = local[:, :, grid.m - 1:grid.m, :]
-    return local, total
+        blocks[..., grid.m:] = blocks[..., grid.m - 1:grid.m]
 
 
 GLOBAL_SWEEPS = 80
