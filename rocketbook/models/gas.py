@@ -257,13 +257,21 @@ def _log_map(hi, lo):
 
 
 def _w_map(hi, lo, rho_b):
-    """ρ = ρ_b + w², w linear in σ: cancels the square-root zero of the jet speed at ρ_b."""
+    """ρ = ρ_b + w², w linear in σ: cancels the square-root zero of the jet speed at ρ_b.
+    Returns the map, w at both ends, and ``w2(s)``: w² = ρ - ρ_b at σ, kept from the map's
+    last call at the same σ (the state asks for it next)."""
     rho_b = rho_b[:, None]
     w_hi, w_lo = square_root_ends(rho_b, hi[:, None], lo[:, None], 1)
+    last = {"sigma": None, "w2": None}
 
     def base(s):
-        return square_root_map(rho_b, w_hi, w_lo, 1, s)[:2]
-    return base, w_hi[:, 0], w_lo[:, 0]
+        rho, jac, last["w2"] = square_root_map(rho_b, w_hi, w_lo, 1, s)
+        last["sigma"] = s
+        return rho, jac
+
+    def w2(s):
+        return last["w2"] if last["sigma"] is s else square_root_map(rho_b, w_hi, w_lo, 1, s)[2]
+    return base, w_hi[:, 0], w_lo[:, 0], w2
 
 
 def _phases(p, idx):
@@ -275,10 +283,9 @@ def _phases(p, idx):
     pieces = max(1, int(np.ceil(np.max(span, initial=0.0) / MAX_LOG_SPAN)))
     none = np.full(len(idx), np.inf)
 
-    def state(choked, w_hi=None, w_lo=None):
+    def state(choked, w2=None):
         def f(rho, s):
-            d = None if choked else square_root_map(0.0, w_hi[:, None], w_lo[:, None], 1, s)[2]
-            st = _state(rows, rho, choked, d)
+            st = _state(rows, rho, choked, None if choked else w2(s))
             return st["rate"], st["accel"]
         return f
 
@@ -290,13 +297,13 @@ def _phases(p, idx):
                                          empty=not bool(np.any(hi > lo)))))
     for pad, (hi, lo) in ((True, (rho_c, np.minimum(rho_c, np.maximum(rho_b, rho_l)))),
                           (False, (np.minimum(rho_l, rho_c), rho_b))):
-        base, w_hi, w_lo = _w_map(hi, lo, rho_b)
+        base, w_hi, w_lo, w2 = _w_map(hi, lo, rho_b)
         # the exit speed's branch point ρ = 0 is w = ±i√ρ_b: at √ρ from either end
         with np.errstate(divide="ignore", invalid="ignore"):
             width = w_hi - w_lo
             left = np.where(width > 0, np.sqrt(hi) / width, np.inf)
             right = np.where(width > 0, np.sqrt(lo) / width, np.inf)
-        out.append(("subsonic", pad, Phase(base, state(False, w_hi, w_lo), pad, left, right,
+        out.append(("subsonic", pad, Phase(base, state(False, w2), pad, left, right,
                                            tag="subsonic", empty=not bool(np.any(width > 0)))))
     order = [("choked", True), ("subsonic", True), ("choked", False), ("subsonic", False)]
     return [ph for key in order for (tag, pad, ph) in out if (tag, pad) == key]

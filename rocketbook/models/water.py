@@ -226,7 +226,17 @@ def _phase(q, idx, a, b, pad):
     else:
         left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx],
                                          q["use_w"][idx])
-    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight", empty=empty)
+    def accel(xs):
+        # from the pressure: one power per node instead of the surface speed's log1p and
+        # expm1; no digits lost where the sign changes (P - P_A is not small there)
+        P = np.maximum(wj.air_pressure(P_0=r["p0"], x_0=r["x0"], x=xs, gamma=r["gamma"]),
+                       r["p_atm"])
+        return wf.acceleration(L=r["length"], M_0=r["dry_mass"], P=P, P_A=r["p_atm"],
+                               S=r["nozzle_area"], S_1=r["bottle_area"], g=r["g"],
+                               rho=r["rho"], x=xs)
+
+    return Phase(base, state, pad, left, right, tag="pad" if pad else "flight", empty=empty,
+                 accel=accel)
 
 
 def singular_distances(a, b, xe, xp, uw):

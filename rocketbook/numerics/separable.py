@@ -44,6 +44,8 @@ class Phase:
     rocket of the batch (a == b: e.g. no wait on the pad), so it gets no panels at all.
     ``subset(rows)``, if set, builds the same phase for the rows ``rows`` of the batch
     (repeats allowed): :class:`Powered` then evaluates a batch's non-empty panels only.
+    ``accel(q)``, if set, is dV/dt at q by a cheaper form than ``state`` (its sign is what
+    :func:`turning_points` looks for).
     """
 
     base: Callable
@@ -56,6 +58,7 @@ class Phase:
     cuts: np.ndarray | None = None
     empty: bool = False
     subset: Callable | None = None
+    accel: Callable | None = None
 
 
 SECTIONS = 16
@@ -79,7 +82,7 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     """
     s = np.linspace(-1.0, 1.0, samples)
     rows = len(phase.left)
-    a = _rows_accel((phase.base, phase.state), np.arange(rows), rows,
+    a = _rows_accel((phase.base, phase.state, phase.accel), np.arange(rows), rows,
                     np.broadcast_to(s, (rows, samples)))
     change = np.sign(a[:, :-1]) * np.sign(a[:, 1:]) < 0
     out = np.ones((rows, most))
@@ -95,10 +98,10 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     rows_sub = np.nonzero(sub)[0]
     if subset is not None and len(rows_sub) < rows:
         part = subset(rows_sub)
-        base_rows, rows_sub, rows = (part.base, part.state), np.arange(len(rows_sub)), \
-            len(rows_sub)
+        base_rows, rows_sub, rows = (part.base, part.state, part.accel), \
+            np.arange(len(rows_sub)), len(rows_sub)
     else:
-        base_rows = phase.base, phase.state
+        base_rows = phase.base, phase.state, phase.accel
     frac = np.arange(1, SECTIONS) / SECTIONS
     for _ in range(iterations):
         # an edge needs no exactness, only to be close on the scale of the rise it cuts off,
@@ -122,7 +125,7 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
 
 def _rows_accel(base_state, rows_sub, rows, sig):
     """The acceleration of the rows ``rows_sub`` of a batch of ``rows`` at σ (len, k)."""
-    base, state = base_state
+    base, state, accel = base_state
     if len(rows_sub) == rows:
         full = np.array(sig, dtype=float)
     else:
@@ -130,7 +133,8 @@ def _rows_accel(base_state, rows_sub, rows, sig):
         full[rows_sub] = sig
     with np.errstate(divide="ignore", invalid="ignore"):
         q, _ = base(full)
-        return np.nan_to_num(state(q, full)[1])[rows_sub]
+        a = state(q, full)[1] if accel is None else accel(q)
+        return np.nan_to_num(a)[rows_sub]
 
 
 def _sample(phases, grids, level: int) -> list:
@@ -312,21 +316,24 @@ class Powered:
         counts = [1 + int(np.floor(x)) for x in share]
         for j in np.argsort([-(x % 1) for x in share], kind="stable")[: n - 1 - sum(counts)]:
             counts[j] += 1
-        cols = {key: [] for key in ("t", "V", "X", "q", "phase")}
+        cols = {key: [] for key in ("p", "s", "q", "phase")}
         for (k, _, top), m in zip(used, counts):
             sig = np.linspace(-1.0, top, m + 1)
-            if cols["t"]:
+            if cols["q"]:
                 sig = sig[1:]
-            # one set of interpolation rows for the three running integrals
             p, s = self._locate(sig, k)
-            rows = self.grid.running(s)
-            for key, start, density in (("t", self.t_start, self.dtds),
-                                        ("V", self.V_start, self.dVds),
-                                        ("X", self.X_start, self.dXds)):
-                cols[key].append(start[0, p] + np.einsum("ij,ij->i", rows, density[0, p]))
+            cols["p"].append(p)
+            cols["s"].append(s)
             cols["q"].append(self.phases[k].base(sig[None, :])[0][0])
             cols["phase"].append(np.full(len(sig), k))
-        out = {key: np.concatenate(value) for key, value in cols.items()}
+        out = {key: np.concatenate(cols[key]) for key in ("q", "phase")}
+        p, s = np.concatenate(cols["p"]), np.concatenate(cols["s"])
+        # one set of interpolation rows for the three running integrals, every phase at once
+        rows = self.grid.running(s)
+        for key, start, density in (("t", self.t_start, self.dtds),
+                                    ("V", self.V_start, self.dVds),
+                                    ("X", self.X_start, self.dXds)):
+            out[key] = start[0, p] + np.einsum("ij,ij->i", rows, density[0, p])
         out["t"][0] = out["V"][0] = out["X"][0] = 0.0
         return out
 
