@@ -165,16 +165,19 @@ def _sample(phases, grids, level: int) -> list:
         rows, panels, n = s.shape
         for part, t_rule, v_rule in zip(parts, np.split(dtds, split, axis=-1),
                                         np.split(dVds, split, axis=-1)):
-            # contiguous, as one rule's own evaluation would give them to the products
-            for key, value in (("dtds", np.ascontiguousarray(t_rule)),
-                               ("dVds", np.ascontiguousarray(v_rule)), ("lo", lo),
-                               ("hi", hi)):
+            for key, value in (("dtds", t_rule), ("dVds", v_rule), ("lo", lo), ("hi", hi)):
                 part[key].append(value)
         pad += [ph.pad] * panels
         owner += [k] * panels
     pad, owner = np.array(pad, dtype=bool), np.array(owner)
-    return [(*(np.concatenate(part[key], axis=1) for key in ("dtds", "dVds", "lo", "hi")),
-             pad, owner) for part in parts]
+
+    def joined(pieces):
+        # one contiguous array per rule (what the products want), copied once
+        if len(pieces) == 1:
+            return np.ascontiguousarray(pieces[0])
+        return np.concatenate(pieces, axis=1)
+    return [(*(joined(part[key]) for key in ("dtds", "dVds", "lo", "hi")), pad, owner)
+            for part in parts]
 
 
 COMPACT = 0.8

@@ -23,9 +23,13 @@ def square_root_ends(end, a, b, sign):
 def square_root_map(end, w_a, w_b, sign, sigma):
     """(q, dq/dσ, w²) at σ, with w = w_a + (w_b - w_a)(σ + 1)/2 and q = end + sign·w²;
     w² is sign·(q - end) without the rounding of q."""
-    w = w_a + (w_b - w_a) * ((sigma + 1) / 2)
-    w2 = w**2
-    return end + sign * w2, sign * w * (w_b - w_a), w2
+    # (w_b - w_a)/2 · (σ + 1) rounds as (w_b - w_a) · (σ + 1)/2 does (halving is exact):
+    # the same w, one pass over the nodes fewer
+    w = w_a + ((w_b - w_a) / 2) * (sigma + 1)
+    w2 = w * w
+    if sign < 0:
+        return end - w2, w * (w_a - w_b), w2
+    return end + w2, w * (w_b - w_a), w2
 
 
 def square_root_fraction(end, w_a, w_b, sign, q):
