@@ -134,6 +134,24 @@ def test_vertical_coast_with_drag_against_the_independent_reference():
     assert_close(r.fly(), whole_flight_solve_ivp(r, rtol=1e-13), rel=1e-10)
 
 
+def test_a_fall_begun_in_the_thrust_lands_right_under_weak_drag():
+    """A rocket whose apex came in the thrust and that burns out microns above the pad,
+    falling, with a drag so weak that v_t is 4e5 m/s: its landing is chapter 9's fall from
+    rest joined at t_0, and the distance that fall covers by t_0 (0.44 m) must keep the
+    digits the 7.6 µm left to fall need (ln cosh u lost them: 6 % of the last time step,
+    found by test_properties)."""
+    r = rb.WaterRocket(p0=384275.0, fill=0.625, p_atm=5e4, bottle_area=0.01831563888873418,
+                       length=0.5, nozzle_area=0.0005530843701478335,
+                       dry_mass=8.822952801520186, drag_coefficient=1e-07,
+                       velocity_coefficient=0.75, launch_tube_length=0.25,
+                       launch_tube_area=0.0005530843701478335)
+    f, ref = r.fly(), whole_flight_solve_ivp(r, rtol=1e-13)
+    assert f.apex.t < f.burnout.t and 0 < f.burnout.height < 1e-5
+    assert f.landing.t - f.burnout.t == pytest.approx(ref["landing_t"] - ref["burnout_t"],
+                                                      rel=1e-6)
+    assert_close(f, ref, rel=1e-9)
+
+
 def test_energy_bookkeeping_balances():
     """Work of the thrust = kinetic + potential + drag + what the ejected mass carried
     (the reference's balance, chapter 12), and the model's own work integrals agree."""

@@ -52,11 +52,11 @@ def fallen_distance(*, g, t, v_t):
 
     .. math::
 
-        y = \frac{v_{t}^{2} \log{\left(\cosh{\left(\frac{g t}{v_{t}} \right)} \right)}}{g}
+        y = \frac{v_{t}^{2} \operatorname{log1p}{\left(2 \sinh^{2}{\left(\frac{g t}{2 v_{t}} \right)} \right)}}{g}
 
     Arguments (SI units, keyword-only): g, t, v_t.
     """
-    return v_t**2*numpy.log(numpy.cosh(g*t/v_t))/g
+    return v_t**2*numpy.log1p(2*numpy.sinh((1/2)*g*t/v_t)**2)/g
 
 
 def falling_speed(*, g, t, v_t):

@@ -23,8 +23,9 @@ EXPRESSIONS = {
     ),
     'fallen_distance': (
         "Mul(Pow(Symbol('g', positive=True), Integer(-1)), Pow(Symbol('v_t', positive=True), "
-        "Integer(2)), log(cosh(Mul(Symbol('g', positive=True), Symbol('t', nonnegative=True), "
-        "Pow(Symbol('v_t', positive=True), Integer(-1))))))"
+        "Integer(2)), log1p(Mul(Integer(2), Pow(sinh(Mul(Rational(1, 2), Symbol('g', "
+        "positive=True), Symbol('t', nonnegative=True), Pow(Symbol('v_t', positive=True), "
+        'Integer(-1)))), Integer(2)))))'
     ),
     'falling_speed': (
         "Mul(Symbol('v_t', positive=True), tanh(Mul(Symbol('g', positive=True), Symbol('t', "
