@@ -122,3 +122,75 @@ def test_pooled_trend_keeps_each_runs_own_line(runs):
     assert 0 <= trend.p <= 1 and trend.slope_se > 0
     with pytest.raises(ValueError):
         tunnel.speed_trend([f for f in fits if f.q.size == 3][:1])
+
+
+def test_the_range_of_n_draws_holds_n_minus_1_over_n_plus_1_on_average():
+    rng = np.random.default_rng(14)
+    draws = rng.normal(size=(20000, 7))
+    lo, hi = draws.min(axis=1), draws.max(axis=1)
+    held = stats.norm.cdf(hi) - stats.norm.cdf(lo)
+    assert held.mean() == pytest.approx(tunnel.range_coverage(7), abs=0.005)
+    with pytest.raises(ValueError, match="n must be"):
+        tunnel.range_coverage(1)
+
+
+def test_the_tolerance_interval_holds_its_coverage_with_its_confidence():
+    """Howe's k, checked by drawing: mean ± k·sd of 7 normal draws holds 90 % of the
+    population in about 90 % of the trials (Howe is close to exact here)."""
+    n, trials = 7, 20000
+    k = tunnel.tolerance_factor(n, 0.90, 0.90)
+    assert 2.8 < k < 3.0                 # tables: about 2.9 for n = 7, 90 %/90 %
+    rng = np.random.default_rng(7)
+    draws = rng.normal(size=(trials, n))
+    m, s = draws.mean(axis=1), draws.std(axis=1, ddof=1)
+    held = stats.norm.cdf(m + k * s) - stats.norm.cdf(m - k * s)
+    assert np.mean(held >= 0.90) == pytest.approx(0.90, abs=0.01)
+    with pytest.raises(ValueError, match="coverage"):
+        tunnel.tolerance_factor(n, 1.2)
+
+
+def test_the_tolerance_band_is_mean_plus_minus_k_sd(runs):
+    fits = [tunnel.drag_fit(r) for r in runs]
+    cds = np.array([f.cd for f in fits])
+    lo, hi = tunnel.tolerance_band(fits, 0.9, 0.95)
+    k = tunnel.tolerance_factor(len(fits), 0.9, 0.95)
+    assert (lo + hi) / 2 == pytest.approx(cds.mean())
+    assert (hi - lo) / 2 == pytest.approx(k * cds.std(ddof=1))
+    assert lo < min(cds) and max(cds) < hi      # wider than the runs' own range
+
+
+def test_a_channel_of_whole_counts_is_told_from_one_computed_from_it():
+    """A pressure read in counts of 0.079 Pa and printed to 1 mPa lies on its grid; a speed
+    worked out from it, turned back into a pressure with another density, does not."""
+    rng = np.random.default_rng(5)
+    count = 0.0790
+    steps = [np.round(count * rng.integers(k, k + 12, 20), 3) for k in (400, 1500, 3600)]
+    c, share, n = tunnel.count_grid(steps)
+    assert c == pytest.approx(count, rel=1e-3) and share == 1.0 and n > 10
+    speeds = [np.round(np.sqrt(2 * q / 1.15), 3) for q in steps]
+    other = [0.5 * 0.95 * v**2 for v in speeds]
+    _, share_other, _ = tunnel.count_grid(other, count=c)
+    assert share_other < 0.3
+
+
+def test_the_tunnel_measured_the_pitot_pressure(runs):
+    """The files' own numbers: q on a grid of whole counts, ½ρV² (the airspeed's) not."""
+    q = [s for r in runs for s in tunnel.step_samples(r, "dynamic_pressure")]
+    v = [s for r in runs for s in tunnel.step_samples(r, "velocity_pressure")]
+    count, share, n = tunnel.count_grid(q)
+    assert 0.078 < count < 0.080 and share == 1.0 and n > 100
+    _, share_v, _ = tunnel.count_grid(v, count=count)
+    assert share_v < 0.2
+
+
+def test_airspeed_from_the_pitot_pressure(runs):
+    fit = tunnel.drag_fit(runs[-1])
+    rho = float(runs[-1].density.mean())
+    again = tunnel.with_airspeed_from_pitot(fit, rho)
+    assert again.cd == fit.cd
+    assert np.allclose(again.airspeed, fit.airspeed, rtol=2e-3)   # the file's own density
+    faster = tunnel.with_airspeed_from_pitot(fit, rho / 1.21)
+    assert np.allclose(faster.airspeed, 1.1 * again.airspeed)
+    with pytest.raises(ValueError, match="density"):
+        tunnel.with_airspeed_from_pitot(fit, 0.0)
+    assert tunnel.air_density(1e5, 300.0) == pytest.approx(1e5 * 0.029 / (8.31 * 300))

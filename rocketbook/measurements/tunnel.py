@@ -17,7 +17,7 @@ Everything here is SI: forces [N], pressures [Pa], speeds [m/s].
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import stats
@@ -149,6 +149,92 @@ def drag_band(fits) -> tuple[float, float]:
     """(lowest, highest) C_D over the fits: the spread of the rockets tested."""
     cds = [f.cd for f in fits]
     return float(min(cds)), float(max(cds))
+
+
+def range_coverage(n: int) -> float:
+    """The share of a population the range (lowest to highest) of ``n`` independent draws
+    holds on average, whatever the distribution: (n - 1)/(n + 1) (the expected mass between
+    the extreme order statistics)."""
+    if n < 2:
+        raise ValueError(f"n must be at least 2, got {n}")
+    return (n - 1) / (n + 1)
+
+
+def tolerance_factor(n: int, coverage: float = 0.90, confidence: float = 0.90) -> float:
+    """k of the two-sided normal tolerance interval mean ± k·sd of ``n`` draws that holds
+    ``coverage`` of the population with ``confidence`` (Howe's approximation, W. G. Howe,
+    J. Am. Stat. Assoc. 64, 610 (1969): k² = (n-1)(1 + 1/n) z²/χ², z the (1 + coverage)/2
+    quantile of the normal, χ² the (1 - confidence) quantile with n - 1 degrees of
+    freedom)."""
+    if n < 2:
+        raise ValueError(f"n must be at least 2, got {n}")
+    for name, value in (("coverage", coverage), ("confidence", confidence)):
+        if not 0 < value < 1:
+            raise ValueError(f"{name} must be in (0, 1), got {value!r}")
+    z = stats.norm.ppf((1 + coverage) / 2)
+    chi2 = stats.chi2.ppf(1 - confidence, n - 1)
+    return float(np.sqrt((n - 1) * (1 + 1 / n) * z**2 / chi2))
+
+
+def tolerance_band(fits, coverage: float = 0.90,
+                   confidence: float = 0.90) -> tuple[float, float]:
+    """The C_D interval that holds ``coverage`` of the rockets the fits were drawn from,
+    with ``confidence``, if C_D is normal across them: mean ± k·sd
+    (:func:`tolerance_factor`)."""
+    cds = np.array([f.cd for f in fits])
+    k = tolerance_factor(cds.size, coverage, confidence)
+    mean, sd = cds.mean(), cds.std(ddof=1)
+    return float(mean - k * sd), float(mean + k * sd)
+
+
+# -- which channel the tunnel measured ---------------------------------------------------------
+
+def step_samples(run, column: str, min_q: float = MIN_Q) -> list:
+    """The samples of ``column`` (a ``TunnelRun`` field, or ``"velocity_pressure"`` for
+    ½ρV² from the file's own density and airspeed) in each step with air moving."""
+    if column == "velocity_pressure":
+        values = 0.5 * run.density * run.airspeed**2
+    else:
+        values = getattr(run, column)
+    return [values[s] for s in run.steps() if run.dynamic_pressure[s].mean() > min_q]
+
+
+def count_grid(steps, resolution: float = 1e-3, count: float | None = None):
+    """Does a channel read whole counts of a converter?  ``steps``: its samples, one array
+    per speed step, printed to ``resolution``.  Within a step the differences between its
+    distinct values are whole numbers of counts; the count is their least-squares step
+    (from the smallest differences) unless ``count`` is given.  Returns (count, the share
+    of the differences within 1.5·``resolution`` of a whole number of counts, how many
+    differences there are): two printed values are each off by up to resolution/2, their
+    difference by up to resolution, and the count's own error adds a little to a
+    difference of many counts.  A channel computed from another (a speed from a pressure)
+    lands on no such grid: about 3·resolution/count of its differences do, by chance."""
+    diffs = np.concatenate([np.unique(v)[1:] - np.unique(v)[0] for v in steps])
+    diffs = diffs[diffs > resolution / 2]
+    if count is None:
+        one = diffs[diffs < 1.5 * diffs.min()]
+        count = float(np.median(one))
+        for _ in range(3):
+            k = np.round(diffs / count)
+            count = float(k @ diffs / (k @ k))
+    k = np.round(diffs / count)
+    share = float(np.mean(np.abs(diffs - k * count) <= 1.5 * resolution))
+    return count, share, int(diffs.size)
+
+
+def air_density(pressure, temperature, molar_mass: float = 0.029, R: float = 8.31):
+    """The density of air [kg/m³] at ``pressure`` [Pa] and ``temperature`` [K], the ideal
+    gas of the book (chapter 4's R and molar mass)."""
+    return np.asarray(pressure, dtype=float) * molar_mass / (R * np.asarray(temperature,
+                                                                              dtype=float))
+
+
+def with_airspeed_from_pitot(fit: DragFit, density: float) -> DragFit:
+    """The fit with each step's airspeed worked out from its measured Pitot pressure in
+    air of ``density`` [kg/m³]: V = √(2q/ρ) (C_D, from q, unchanged)."""
+    if not density > 0:
+        raise ValueError(f"density must be positive, got {density!r}")
+    return replace(fit, airspeed=np.sqrt(2 * fit.q / density))
 
 
 @dataclass(frozen=True)
