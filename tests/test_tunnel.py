@@ -194,3 +194,15 @@ def test_airspeed_from_the_pitot_pressure(runs):
     with pytest.raises(ValueError, match="density"):
         tunnel.with_airspeed_from_pitot(fit, 0.0)
     assert tunnel.air_density(1e5, 300.0) == pytest.approx(1e5 * 0.029 / (8.31 * 300))
+
+
+def test_one_more_rocket_falls_in_the_prediction_band_with_its_probability():
+    rng = np.random.default_rng(21)
+    trials, n, hits = 2000, 7, 0
+    for row in rng.normal(0.36, 0.07, size=(trials, n + 1)):
+        fits = [type("F", (), {"cd": c})() for c in row[:n]]      # seven runs' C_D
+        lo, hi = tunnel.prediction_band(fits, 0.90)
+        hits += lo <= row[n] <= hi                                # and one more rocket
+    assert hits / trials == pytest.approx(0.90, abs=0.02)
+    with pytest.raises(ValueError, match="probability"):
+        tunnel.prediction_band(fits, 1.0)

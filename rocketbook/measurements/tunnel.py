@@ -160,6 +160,21 @@ def range_coverage(n: int) -> float:
     return (n - 1) / (n + 1)
 
 
+def prediction_band(fits, probability: float = 0.90) -> tuple[float, float]:
+    """The C_D interval in which one more rocket like the fitted ones falls with
+    ``probability``, if C_D is normal across them: mean ± t·sd·√(1 + 1/n), t the
+    (1 + probability)/2 quantile of Student's t with n - 1 degrees of freedom (the
+    spread of the rockets plus the uncertainty of their mean)."""
+    if not 0 < probability < 1:
+        raise ValueError(f"probability must be in (0, 1), got {probability!r}")
+    cds = np.array([f.cd for f in fits])
+    n = cds.size
+    if n < 2:
+        raise ValueError(f"a prediction band needs at least 2 runs, got {n}")
+    half = stats.t.ppf((1 + probability) / 2, n - 1) * cds.std(ddof=1) * np.sqrt(1 + 1 / n)
+    return float(cds.mean() - half), float(cds.mean() + half)
+
+
 def tolerance_factor(n: int, coverage: float = 0.90, confidence: float = 0.90) -> float:
     """k of the two-sided normal tolerance interval mean ± k·sd of ``n`` draws that holds
     ``coverage`` of the population with ``confidence`` (Howe's approximation, W. G. Howe,

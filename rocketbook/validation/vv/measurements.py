@@ -108,28 +108,67 @@ ASSUMED_DRAG_COEFFICIENT = 0.5
 CU Boulder course's verification case does (``asen2012.verification_case()["CD"]``)."""
 
 
-@check(MEASUREMENTS, "tunnel", requires="rocketbook.measurements.tunnel")
-def tunnel_drag_band():
-    """Chapter 14: the assumed C_D against the band the wind-tunnel runs give.
+BAND_PROBABILITY = 0.90
+"""Chapter 14's parameters cell: the chance that one more rocket's C_D falls in the band."""
 
-    Registered with ``requires="rocketbook.measurements.tunnel"``: the one check left out, not failed,
-    while that module does not exist.  More tunnel rows go here, in the same group."""
-    from rocketbook.reference import asen2012
+
+def _tunnel_fits():
     from rocketbook.measurements import data
     from rocketbook.measurements import tunnel
 
     runs = data.wind_tunnel_runs()
-    own = [tunnel.drag_fit(r) for r in runs]
-    sigma = tunnel.pooled_sigma(own)
-    fits = [tunnel.drag_fit(r, sigma=sigma) for r in runs]
-    lo, hi = tunnel.drag_band(fits)
+    sigma = tunnel.pooled_sigma([tunnel.drag_fit(r) for r in runs])
+    return runs, [tunnel.drag_fit(r, sigma=sigma) for r in runs]
+
+
+@check(MEASUREMENTS, "tunnel", requires="rocketbook.measurements.tunnel")
+def tunnel_drag_band():
+    """Chapter 14: the assumed C_D against the band in which one more rocket like the seven
+    measured falls with chapter 14's probability (the runs' own range holds only 75 % of
+    such rockets on average).
+
+    Registered with ``requires="rocketbook.measurements.tunnel"``: the one check left out, not failed,
+    while that module does not exist.  More tunnel rows go here, in the same group."""
+    from rocketbook.reference import asen2012
+    from rocketbook.measurements import tunnel
+
+    _, fits = _tunnel_fits()
+    lo, hi = tunnel.prediction_band(fits, BAND_PROBABILITY)
+    run_lo, run_hi = tunnel.drag_band(fits)
     assumed = asen2012.verification_case()["CD"]
     if assumed != ASSUMED_DRAG_COEFFICIENT:
         raise ValueError("the course's C_D is no longer the chapters' 0.5")
     inside = lo <= assumed <= hi
-    return row(f"the C_D = {assumed:g} of chapters 9, 11, 12 and the course vs the "
-               f"wind-tunnel band over {len(fits)} tunnel runs", "within the measured band",
-               f"band {lo:.3f}–{hi:.3f}", AGREES if inside else UNEXPLAINED,
+    return row(f"the C_D = {assumed:g} of chapters 9, 11, 12 and the course vs the band "
+               f"of one more rocket like the {len(fits)} tunnel runs "
+               f"({BAND_PROBABILITY:.0%}, C_D normal across rockets)",
+               "within the band", f"band {lo:.3f}–{hi:.3f} (runs {run_lo:.3f}–{run_hi:.3f})",
+               AGREES if inside else UNEXPLAINED,
                link("14-drag-and-bands", "The band over the rockets"),
-               "" if inside else ("above the band: chapter 14 flies the measured band "
-                                  "instead" if assumed > hi else "below the band"))
+               "" if inside else (f"{assumed - hi:.3f} above the band: chapter 14 flies the "
+                                  "measured band instead" if assumed > hi else
+                                  f"{lo - assumed:.3f} below the band"))
+
+
+@check(MEASUREMENTS, "tunnel", requires="rocketbook.measurements.tunnel")
+def tunnel_measured_channel():
+    """Chapter 14: the Pitot pressure, not the airspeed, is the channel the tunnel measured:
+    its differences within each step are whole counts of a converter, those of ½ρV² from
+    the file's airspeed and density are not (the C_D from q stands; the 2016 speeds,
+    computed with a density that is not Boulder's, are low)."""
+    from rocketbook.measurements import tunnel
+
+    runs, _ = _tunnel_fits()
+    q = [s for r in runs for s in tunnel.step_samples(r, "dynamic_pressure")]
+    v = [s for r in runs for s in tunnel.step_samples(r, "velocity_pressure")]
+    count, share, n = tunnel.count_grid(q)
+    _, share_v, n_v = tunnel.count_grid(v, count=count)
+    chance = 3e-3 / count
+    measured = share == 1.0 and share_v < 3 * chance
+    return row("which tunnel channel is raw: the Pitot q's and ½ρV²'s differences within "
+               f"each step against whole counts of {count:.4f} Pa",
+               "q on the counts, ½ρV² near chance",
+               f"q {share:.0%} of {n}, ½ρV² {share_v:.0%} of {n_v} (chance {chance:.0%})",
+               AGREES if measured else UNEXPLAINED,
+               link("14-drag-and-bands",
+                    "Which channel was measured, and how fast the 2016 air really moved"))
