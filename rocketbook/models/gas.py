@@ -50,6 +50,8 @@ Situations the paper's case does not meet, handled all the same:
 """
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,7 +74,10 @@ _FLAGS = ("consistent_energy", "pressure_thrust")
 _G = paper.GAS
 
 
+@functools.lru_cache(maxsize=None)
 def _generated():
+    # imported on first use (a broken generated module blocks no chapter that would
+    # regenerate it), then held: the import statement costs more than the formulas
     from rocketbook.generated import compressible_bernoulli, gas_flight, gas_jet
     return compressible_bernoulli, gas_jet, gas_flight
 

@@ -48,6 +48,8 @@ Two situations the paper's case does not meet are handled:
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from rocketbook.models.flight import Event, Flight
@@ -60,7 +62,10 @@ from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
 
+@functools.lru_cache(maxsize=None)
 def _generated():
+    # imported on first use (a broken generated module blocks no chapter that would
+    # regenerate it), then held: the import statement costs more than the formulas
     from rocketbook.generated import water_flight, water_jet
     return water_jet, water_flight
 

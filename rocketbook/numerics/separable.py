@@ -115,9 +115,10 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
         # (so f_lo's sign stays right): the change lies just before that point (or hi)
         differs = np.sign(f_m) != np.sign(f_lo)[..., None]
         first = np.where(differs.any(axis=-1), np.argmax(differs, axis=-1) + 1, SECTIONS)
-        points = np.concatenate([lo[..., None], m, hi[..., None]], axis=-1)
-        new_lo = np.take_along_axis(points, (first - 1)[..., None], -1)[..., 0]
-        new_hi = np.take_along_axis(points, first[..., None], -1)[..., 0]
+        # the part between points first - 1 and first (0 is lo, SECTIONS is hi), by the
+        # formula that made the points
+        new_lo = lo + (hi - lo) * ((first - 1) / SECTIONS)
+        new_hi = np.where(first == SECTIONS, hi, lo + (hi - lo) * (first / SECTIONS))
         lo, hi = np.where(done, lo, new_lo), np.where(done, hi, new_hi)
     out[sub] = np.where(has, 0.5 * (lo + hi), 1.0)
     return out
