@@ -221,6 +221,15 @@ def share_of_gap(firing, taus, true_impulse, measured_impulse) -> list[float]:
              / true_impulse) / gap for tau in taus]
 
 
+def share_of_gap_span(firing, taus, tau, true_impulse, measured_impulse,
+                      steps: int = 5) -> list[float]:
+    """:func:`share_of_gap` over what a year's own tests allow (chapter 13): ``steps`` time
+    constants evenly from the smallest to the largest fitted one of ``taus``, and the
+    stand's ``tau`` by chapter 13's rule."""
+    return share_of_gap(firing, [*np.linspace(min(taus), max(taus), steps), tau],
+                        true_impulse, measured_impulse)
+
+
 STANDARD_TEST = dict(gauge_pressure=40 * PSI, water_mass=1.0, ambient_pressure=83.4e3,
                      bottle_volume=0.002, bottle_diameter=0.105, throat_diameter=0.021,
                      T0=284.0)

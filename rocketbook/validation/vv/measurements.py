@@ -28,7 +28,8 @@ def _stand_years() -> dict:
     from rocketbook.measurements import stand
 
     years = {}
-    for s in data.multiyear_static_tests():
+    # the tests chapter 13 uses: every year's, and chapter 7's six of 2018 with them
+    for s in data.multiyear_static_tests() + data.static_tests():
         years.setdefault(s.year, []).append(s)
     out = {}
     for year, tests in sorted(years.items()):
@@ -39,7 +40,7 @@ def _stand_years() -> dict:
         for s in tests:
             firing = stand.static_firing(_stand_rocket(s.gauge_pressure, s.water_mass))
             model.append(stand.metrics(firing.t, firing.reading(tau)))
-        out[year] = dict(tests=tests, tau=tau, measured=measured, model=model)
+        out[year] = dict(tests=tests, fits=fits, tau=tau, measured=measured, model=model)
     return out
 
 
@@ -68,6 +69,35 @@ def stand_per_year():
                 "" if overlap else ("model above" if min(p) > max(m) else "model below")
                 + "; chapter 13 bounds the named physics left"))
     return rows
+
+
+@check(MEASUREMENTS, "stand")
+def stand_share_of_gap():
+    """Chapters 7 and 13: the share of each relaxing stand's impulse gap (the measured
+    impulse above 2 N against the model's true impulse) that the stand itself makes, over
+    the time constants fitted to that year's own tests: the stand can account for all of
+    it if the span holds 100 %."""
+    from rocketbook.measurements import stand
+
+    nominal = stand.static_firing(stand.standard_rocket())
+    true_impulse = float(np.trapezoid(nominal.flight.thrust, nominal.flight.t))
+    shares, years = [], []
+    for year, y in _stand_years().items():
+        if np.isinf(y["tau"]):                   # a stand that holds its load
+            continue
+        measured = np.mean([m.impulse_above_threshold for m in y["measured"]])
+        shares += stand.share_of_gap_span(nominal, [f.tau for f in y["fits"]], y["tau"],
+                                          true_impulse, measured)
+        years.append(year)
+    lo, hi = min(shares), max(shares)
+    accounts = lo <= 1 <= hi
+    return row(f"{', '.join(map(str, years))} (relaxing stands): the stand's share of the "
+               "gap between the measured impulse and the model's true one, over each "
+               "year's fitted time constants", "the span holds 100 %",
+               f"{100 * lo:.0f}–{100 * hi:.0f} %", AGREES if accounts else UNEXPLAINED,
+               link("13-thrust-stand", "The model on the stand, compared like with like"),
+               "" if accounts else ("the stand makes less than the gap" if hi < 1 else
+                                    "the stand makes more than the gap"))
 
 
 @check(MEASUREMENTS, "stand")
