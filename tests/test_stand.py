@@ -110,3 +110,15 @@ def test_share_of_gap_is_all_of_it_when_the_records_read_what_the_stand_reads():
     assert faster > 1
     half_gap = true - 0.5 * (true - read)
     assert stand.share_of_gap(firing, [0.3], true, half_gap)[0] == pytest.approx(2.0, rel=1e-9)
+
+
+def test_the_error_of_a_median_is_what_medians_scatter_by():
+    """median_against's error, √(π/2)·sd/√n, against the scatter of the medians of many
+    samples of 25 normal draws; and its z against a reference."""
+    rng = np.random.default_rng(13)
+    samples = rng.normal(9.8, 1.0, size=(4000, 25))
+    errors = [stand.median_against(s, 9.8)[1] for s in samples[:400]]
+    assert np.mean(errors) == pytest.approx(np.median(samples, axis=1).std(), rel=0.08)
+    median, se, z = stand.median_against([9.0, 10.0, 11.0], 8.0)
+    assert median == 10.0 and z == pytest.approx(2.0 / se)
+    assert np.isnan(stand.median_against([9.8], 9.8)[2])

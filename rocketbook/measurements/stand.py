@@ -221,6 +221,29 @@ def share_of_gap(firing, taus, true_impulse, measured_impulse) -> list[float]:
              / true_impulse) / gap for tau in taus]
 
 
+def lost_water_weight(test, fit, start: float, holds: bool) -> float:
+    """The weight of the water that left [N], read from a record without its thrust
+    (chapter 13): a stand that ``holds`` its load settles at it (the fit's amplitude); a
+    first-order stand's record integrated from 0.05 s before the burn's ``start`` [s] to
+    its end, above the baseline, is τ·W_l (the identity of chapter 13), so dividing by the
+    test's own τ gives it."""
+    if holds:
+        return float(fit.amplitude)
+    w = test.t >= start - 0.05
+    return float(np.trapezoid(test.thrust[w] - fit.baseline, test.t[w]) / fit.tau)
+
+
+def median_against(values, reference: float) -> tuple[float, float, float]:
+    """(median, its standard error, (median - reference)/error) of ``values``, the error of a
+    median from the values' own spread: √(π/2)·sd/√n (NaN error and z for fewer than 2)."""
+    values = np.asarray(values, dtype=float)
+    median = float(np.median(values))
+    if values.size < 2:
+        return median, float("nan"), float("nan")
+    se = float(np.sqrt(np.pi / 2) * values.std(ddof=1) / np.sqrt(values.size))
+    return median, se, (median - reference) / se
+
+
 def share_of_gap_span(firing, taus, tau, true_impulse, measured_impulse,
                       steps: int = 5) -> list[float]:
     """:func:`share_of_gap` over what a year's own tests allow (chapter 13): ``steps`` time

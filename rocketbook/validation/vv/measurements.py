@@ -101,6 +101,38 @@ def stand_share_of_gap():
 
 
 @check(MEASUREMENTS, "stand")
+def stand_reads_the_lost_water():
+    """Chapter 13's check of the stands that needs no thrust: the weight of the water that
+    left, read from each record (a holding stand's settled reading, a relaxing stand's
+    integral over τ), against the water's weight: each median within two standard errors
+    of a median."""
+    import rocketbook as rb
+    from rocketbook.measurements import stand
+
+    weight = stand.STANDARD_TEST["water_mass"] * rb.WaterRocket().g
+    rows = []
+    where = link("13-thrust-stand", "Identifying the stand from its own records")
+    for holds, label in ((True, "holding stand, settled reading"),
+                         (False, "relaxing stands, integral over τ")):
+        values, years = [], []
+        for year, y in _stand_years().items():
+            if np.isinf(y["tau"]) != holds:
+                continue
+            years.append(year)
+            values += [stand.lost_water_weight(s, f, m.start, holds) for s, f, m in
+                       zip(y["tests"], y["fits"], y["measured"])]
+        if len(values) < 2:
+            continue
+        median, se, z = stand.median_against(values, weight)
+        rows.append(row(f"{', '.join(map(str, years))} ({label}): the weight of the water "
+                        f"that left vs the water's {weight:.2f} N",
+                        "median within 2 standard errors",
+                        f"median {median:.2f} N ± {se:.2f} N ({z:+.1f} s.e.)",
+                        AGREES if abs(z) <= 2 else UNEXPLAINED, where))
+    return rows
+
+
+@check(MEASUREMENTS, "stand")
 def ideal_stand_chapter7():
     """Chapter 7: the paper's model, read as an ideal stand, against the 2018 records'
     impulse; the difference is explained if the like-with-like comparison through the
