@@ -22,6 +22,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy import stats
 
+from rocketbook import paper
+
 MIN_Q = 1.0
 """Steps with a mean Pitot dynamic pressure at or below this [Pa] count as zero speed (the
 2017 baseline's zero-speed step reads q of a few hundredths of a pascal, not exactly 0)."""
@@ -237,9 +239,10 @@ def count_grid(steps, resolution: float = 1e-3, count: float | None = None):
     return count, share, int(diffs.size)
 
 
-def air_density(pressure, temperature, molar_mass: float = 0.029, R: float = 8.31):
+def air_density(pressure, temperature, molar_mass: float = paper.GAS["molar_mass"],
+                R: float = paper.GAS["R"]):
     """The density of air [kg/m³] at ``pressure`` [Pa] and ``temperature`` [K], the ideal
-    gas of the book (chapter 4's R and molar mass)."""
+    gas of the book (the paper's R and molar mass)."""
     return np.asarray(pressure, dtype=float) * molar_mass / (R * np.asarray(temperature,
                                                                               dtype=float))
 

@@ -62,7 +62,7 @@ from rocketbook.numerics.gauss import first_crossing
 from rocketbook.numerics.integrate import (flight_notes, levels, method_text, single_powered,
                                            solve)
 from rocketbook.numerics.separable import Phase
-from rocketbook.numerics.substitution import square_root_ends, square_root_map
+from rocketbook.numerics.substitution import SquareRootMap, square_root_ends
 from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.parameters import (Model, check, check_flag, check_less, check_single_flag,
                          check_tolerance)
@@ -231,10 +231,8 @@ def _state(r: dict, rho, choked, d=None):
     if isinstance(choked, bool):                 # one regime: only its formulas
         st = _state_choked(r, rho) if choked else _state_subsonic(r, rho, d)
     else:
-        shape = np.broadcast_shapes(np.shape(choked), np.shape(rho))
         ch, sub = _state_choked(r, rho), _state_subsonic(r, rho, d)
         st = {k: np.where(choked, ch[k], sub[k]) for k in ch}
-        st["v"] = np.broadcast_to(st["v"], shape)
     S = r["nozzle_area"]
     v = np.where(np.isfinite(st["v"]), st["v"], 0.0)
     rho_e = st["rho_e"]
@@ -263,20 +261,10 @@ def _log_map(hi, lo):
 
 def _w_map(hi, lo, rho_b):
     """ρ = ρ_b + w², w linear in σ: cancels the square-root zero of the jet speed at ρ_b.
-    Returns the map, w at both ends, and ``w2(s)``: w² = ρ - ρ_b at σ, kept from the map's
-    last call at the same σ (the state asks for it next)."""
+    Returns the map (its ``w2(σ)`` is ρ - ρ_b without rounding) and w at both ends."""
     rho_b = rho_b[:, None]
     w_hi, w_lo = square_root_ends(rho_b, hi[:, None], lo[:, None], 1)
-    last = {"sigma": None, "w2": None}
-
-    def base(s):
-        rho, jac, last["w2"] = square_root_map(rho_b, w_hi, w_lo, 1, s)
-        last["sigma"] = s
-        return rho, jac
-
-    def w2(s):
-        return last["w2"] if last["sigma"] is s else square_root_map(rho_b, w_hi, w_lo, 1, s)[2]
-    return base, w_hi[:, 0], w_lo[:, 0], w2
+    return SquareRootMap(rho_b, w_hi, w_lo, 1), w_hi[:, 0], w_lo[:, 0]
 
 
 def _phases(p, idx):
@@ -302,13 +290,13 @@ def _phases(p, idx):
                                          empty=not bool(np.any(hi > lo)))))
     for pad, (hi, lo) in ((True, (rho_c, np.minimum(rho_c, np.maximum(rho_b, rho_l)))),
                           (False, (np.minimum(rho_l, rho_c), rho_b))):
-        base, w_hi, w_lo, w2 = _w_map(hi, lo, rho_b)
+        base, w_hi, w_lo = _w_map(hi, lo, rho_b)
         # the exit speed's branch point ρ = 0 is w = ±i√ρ_b: at √ρ from either end
         with np.errstate(divide="ignore", invalid="ignore"):
             width = w_hi - w_lo
             left = np.where(width > 0, np.sqrt(hi) / width, np.inf)
             right = np.where(width > 0, np.sqrt(lo) / width, np.inf)
-        out.append(("subsonic", pad, Phase(base, state(False, w2), pad, left, right,
+        out.append(("subsonic", pad, Phase(base, state(False, base.w2), pad, left, right,
                                            tag="subsonic", empty=not bool(np.any(width > 0)))))
     order = [("choked", True), ("subsonic", True), ("choked", False), ("subsonic", False)]
     return [ph for key in order for (tag, pad, ph) in out if (tag, pad) == key]

@@ -57,7 +57,7 @@ from rocketbook.numerics.gauss import first_crossing
 from rocketbook.numerics.integrate import (flight_notes, levels, method_text, single_powered,
                                            solve)
 from rocketbook.numerics.separable import Phase
-from rocketbook.numerics.substitution import square_root_ends, square_root_map
+from rocketbook.numerics.substitution import SquareRootMap, square_root_ends
 from rocketbook.models.batch import batch_rows, describe_rows
 from rocketbook.models.parameters import check, check_less, check_tolerance
 
@@ -172,14 +172,11 @@ def _phase(q, idx, a, b, pad):
     wa, wb = (np.where(use_w, w, 0.0) for w in square_root_ends(x_e, a2, b2, -1))
 
     every_w, no_w = bool(use_w.all()), not use_w.any()   # a batch is usually all one kind
-    # the map's w² at the σ base() saw last: state() is called at the same σ next, and
-    # needs w² again (d = x_e - x without rounding)
-    last = {"sigma": None, "w2": None}
+    w_map = SquareRootMap(x_e, wa, wb, -1)
 
     def base(s):
         if not no_w:
-            x_w, jac_w, last["w2"] = square_root_map(x_e, wa, wb, -1, s)
-            last["sigma"] = s
+            x_w, jac_w = w_map(s)
             if every_w:
                 return x_w, jac_w
         x_lin = a2 + (b2 - a2) * ((s + 1) / 2)
@@ -205,8 +202,7 @@ def _phase(q, idx, a, b, pad):
             if no_w:
                 d = np.maximum(x_e_all - xs, 0.0)
             else:
-                d = last["w2"] if last["sigma"] is s else square_root_map(x_e, wa, wb, -1,
-                                                                          s)[2]
+                d = w_map.w2(s)
                 if not every_w:
                     d = np.where(use_w, d, np.maximum(x_e_all - xs, 0.0))
             speed = wj.surface_speed_near_stop(P_A=r["p_atm"], S=r["nozzle_area"],
@@ -231,6 +227,7 @@ def _phase(q, idx, a, b, pad):
     else:
         left, right = singular_distances(a, b, q["x_e"][idx], q["x_pole"][idx],
                                          q["use_w"][idx])
+
     def accel(xs):
         # from the pressure: one power per node instead of the surface speed's log1p and
         # expm1; no digits lost where the sign changes (P - P_A is not small there)

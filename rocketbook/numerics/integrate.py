@@ -244,8 +244,7 @@ def levels(phases_for, g, lifts, nodes: int, extra=None, shared: dict | None = N
         for k, ph in enumerate(phases):
             if not ph.pad and not ph.empty:
                 if k not in cuts:
-                    cuts[k] = turning_points(phases_of(everyone)[k],
-                                             subset=lambda ii, k=k: phases_for(ii)[k])
+                    cuts[k] = turning_points(phases_of(everyone)[k])
                 ph.cuts = cuts[k] if len(idx) == rows else cuts[k][idx]
         key = (level, idx.tobytes())
         pw = built.pop((nodes,) + key, None)

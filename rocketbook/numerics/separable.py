@@ -66,7 +66,7 @@ SECTIONS = 16
 
 
 def turning_points(phase: Phase, samples: int = 65, most: int = 3,
-                   iterations: int = 40, subset=None) -> np.ndarray:
+                   iterations: int = 40) -> np.ndarray:
     """σ (rows, most) where the acceleration of a flight phase changes sign, padded with 1.
 
     The velocity has its extrema there; used as panel edges, they give a short rise (a rocket
@@ -76,9 +76,8 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     part where the sign changes (safe: the bracket always holds the sign change; and each
     iteration is one evaluation of the model for every bracket of a batch at once, so the
     few iterations an edge needs cost a few calls, where bisection or regula falsi would need
-    one call per step); the first ``most`` are kept.  ``subset(rows)``, if given, builds the
-    same phase for some rows only, so that the iterations evaluate just the rockets that
-    have a sign change (when some have none).
+    one call per step); the first ``most`` are kept.  With ``phase.subset`` the iterations
+    evaluate just the rockets that have a sign change (when some have none).
     """
     s = np.linspace(-1.0, 1.0, samples)
     rows = len(phase.left)
@@ -96,8 +95,8 @@ def turning_points(phase: Phase, samples: int = 65, most: int = 3,
     sub = has.any(axis=1)                              # only rows with a sign change
     lo, hi, f_lo, has = lo[sub], hi[sub], f_lo[sub], has[sub]
     rows_sub = np.nonzero(sub)[0]
-    if subset is not None and len(rows_sub) < rows:
-        part = subset(rows_sub)
+    if phase.subset is not None and len(rows_sub) < rows:
+        part = phase.subset(rows_sub)
         base_rows, rows_sub, rows = (part.base, part.state, part.accel), \
             np.arange(len(rows_sub)), len(rows_sub)
     else:

@@ -32,6 +32,27 @@ def square_root_map(end, w_a, w_b, sign, sigma):
     return end + w2, w * (w_b - w_a), w2
 
 
+class SquareRootMap:
+    """:func:`square_root_map` bound to its ends: ``map(σ)`` gives (q, dq/dσ) and keeps the
+    w² of that σ, which ``map.w2(σ)`` hands back when asked at the same σ (a model's state
+    is evaluated at the σ its base map was just called with, and needs q - end without the
+    rounding of q), else computes."""
+
+    def __init__(self, end, w_a, w_b, sign):
+        self.end, self.w_a, self.w_b, self.sign = end, w_a, w_b, sign
+        self._last = (None, None)
+
+    def __call__(self, sigma):
+        q, dq, w2 = square_root_map(self.end, self.w_a, self.w_b, self.sign, sigma)
+        self._last = (sigma, w2)
+        return q, dq
+
+    def w2(self, sigma):
+        if self._last[0] is sigma:
+            return self._last[1]
+        return square_root_map(self.end, self.w_a, self.w_b, self.sign, sigma)[2]
+
+
 def square_root_fraction(end, w_a, w_b, sign, q):
     """The inverse of :func:`square_root_map`: (σ + 1)/2 of q (NaN where w_a = w_b)."""
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -53,8 +53,9 @@ def port_best_fills(fills, pressures=(2.0e5, 3.0e5, 4.0e5)) -> tuple[list, list]
     """The listed program's Fig. 8 (chapter 6): at each initial pressure, the water fraction
     of the highest apex the port (``reference.basic.wrocket_apex``, the paper's bottle)
     reaches over the grid ``fills``, and the smallest fraction at which the listing stops
-    with an error (NaN if it never does): with much water the air falls to P_A before the water is
-    gone, and line 270 takes the SQR of a negative number ("Illegal function call")."""
+    with an error (NaN if it never does): with much water the air falls to P_A before the
+    water is gone, and line 270 takes the SQR of a negative number ("Illegal function
+    call")."""
     from rocketbook.reference import basic
 
     fills = np.asarray(fills, dtype=float)
