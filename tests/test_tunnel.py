@@ -193,7 +193,11 @@ def test_airspeed_from_the_pitot_pressure(runs):
     assert np.allclose(faster.airspeed, 1.1 * again.airspeed)
     with pytest.raises(ValueError, match="density"):
         tunnel.with_airspeed_from_pitot(fit, 0.0)
-    assert tunnel.air_density(1e5, 300.0) == pytest.approx(1e5 * 0.029 / (8.31 * 300))
+    # the tunnel's own software gives its files' density from their pressure and
+    # temperature: ours agrees with it to its printed digits (0.2 %: its gas constants)
+    run = runs[-1]
+    rho = tunnel.air_density(run.pressure.mean(), run.temperature.mean())
+    assert rho == pytest.approx(run.density.mean(), rel=3e-3)
 
 
 def test_one_more_rocket_falls_in_the_prediction_band_with_its_probability():
