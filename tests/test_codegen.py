@@ -254,3 +254,36 @@ def test_symtools_equal_proves_and_refutes():
     assert equal(sp.sqrt(P / rho) * sp.sqrt(rho), sp.sqrt(P))
     assert not equal(k**(1 / (g - 1)), k**(g * (g - 1)))           # the paper's (6-3) typo
     assert not equal(sp.sqrt(2 * (P - P_A) / rho), sp.sqrt((P - P_A) / rho))
+
+
+# --- the JavaScript twin (the live book) ---------------------------------------------------
+
+def test_javascript_twin_names_its_source_and_takes_named_fields():
+    src = demo().render_js()
+    assert src.splitlines()[0] == ("// Generated from book/99-demo.ipynb by `make codegen`. "
+                                   "Do not edit.")
+    assert re.findall(r"^export function (\w+)\(args\)", src, flags=re.M) == [
+        "air_pressure", "exhaust_velocity"]
+    assert "const {P, P_A, rho} = args;" in src
+    assert 'need("exhaust_velocity", args, ["P", "P_A", "rho"]);' in src
+    assert "Paper eq. (2-1)." in src
+
+
+def test_javascript_twin_drift_is_detected(gendir):
+    demo().emit(mode="write")
+    assert (gendir / "demo_jet.js").read_text() == demo().render_js()
+    js = gendir / "demo_jet.js"
+    js.write_text(js.read_text().replace("Math.sqrt", "Math.cbrt"))   # a hand edit
+    with pytest.raises(codegen.DriftError, match="demo_jet.js is stale"):
+        demo().emit(mode="check")
+
+
+def test_every_generated_module_has_its_javascript_twin():
+    gen = REPO / "rocketbook" / "generated"
+    py = {p.stem for p in gen.glob("*.py")
+          if p.stem != "__init__" and not p.stem.endswith("_sympy")}
+    assert py and {p.stem for p in gen.glob("*.js")} == py
+    for name in sorted(py):
+        mod = importlib.import_module(f"rocketbook.generated.{name}")
+        js = (gen / f"{name}.js").read_text(encoding="utf-8")
+        assert re.findall(r"^export function (\w+)\(", js, flags=re.M) == sorted(mod.__all__)

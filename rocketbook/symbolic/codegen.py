@@ -21,6 +21,11 @@ that need no NumPy code), as ``sympy.srepr`` text.  A later chapter calls
 proved, never a retyped one.  ``emit()`` refuses an expression that does not survive the round
 trip through that text unchanged (a ``Dummy`` symbol, say).
 
+The same functions are written as an ES module, ``rocketbook/generated/<name>.js``, for the
+live book: one export per function, of the same name, taking one object of named fields
+(``exhaust_velocity({P, P_A, rho})``), printed by SymPy's JavaScript printer from the same
+expressions and checked for drift the same way.
+
 Following pydy, :meth:`Module.add` refuses an expression with a free symbol that is not one of
 its arguments, and :meth:`Module.verify` evaluates the generated functions against an
 independent evaluation of the same expressions (mpmath, 30 digits) at sample points.
@@ -41,10 +46,14 @@ from pathlib import Path
 
 import sympy as sp
 from sympy.codegen import cfunctions
+from sympy.printing.jscode import JavascriptCodePrinter
 from sympy.printing.numpy import NumPyPrinter
 
 GENERATED_DIR = Path(__file__).resolve().parent.parent / "generated"
 MODE_VARIABLE = "ROCKETBOOK_CODEGEN"
+# JavaScript's Math has these; SymPy's printer does not know them all by name
+_JS_FUNCTIONS = {name: f"Math.{name}" for name in (
+    "expm1", "log1p", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "cbrt", "hypot")}
 
 
 class DriftError(AssertionError):
@@ -95,6 +104,33 @@ class Function:
         for sym, value in temps:
             lines.append(f"    {sym} = {printer.doprint(value)}")
         lines.append(f"    return {printer.doprint(body)}")
+        return "\n".join(lines) + "\n"
+
+    def render_js(self) -> str:
+        """The same function as an ES module export: one object of named fields, each
+        checked to be a number (a misspelt or missing field would otherwise be NaN)."""
+        names = [identifier(a) for a in self.args]
+        plain = dict(zip(self.args, (sp.Symbol(n) for n in names)))
+        temps, (body,) = sp.cse(self.expr.xreplace(plain),
+                                symbols=sp.numbered_symbols("_c"), optimizations=None)
+        printer = JavascriptCodePrinter({"user_functions": _JS_FUNCTIONS,
+                                         "allow_unknown_functions": False})
+        doc = (self.doc.strip() or self.name.replace("_", " ").capitalize() + ".").split()
+        if self.eq:
+            doc += ["Paper", f"eq. {self.eq}."]
+        text = " ".join(doc)
+        if "*/" in text:
+            raise ValueError(f"{self.name}: comment cannot be rendered safely")
+        lines = ["/**"] + [" * " + ln for ln in textwrap.wrap(text, 86)]
+        lines += [" * Fields (SI units): " + ", ".join(names) + ".", " */"]
+        fields = ", ".join(names)
+        lines.append(f"export function {self.name}(args) {{")
+        lines.append(f"  need({self.name!r}, args, {names!r});".replace("'", '"'))
+        lines.append(f"  const {{{fields}}} = args;")
+        for sym, value in temps:
+            lines.append(f"  const {sym} = {printer.doprint(value)};")
+        lines.append(f"  return {printer.doprint(body)};")
+        lines.append("}")
         return "\n".join(lines) + "\n"
 
 
@@ -187,6 +223,36 @@ class Module:
     def sympy_path(self) -> Path:
         return GENERATED_DIR / f"{self.name}_sympy.py"
 
+    @property
+    def js_path(self) -> Path:
+        return GENERATED_DIR / f"{self.name}.js"
+
+    def render_js(self) -> str:
+        """The source of ``<name>.js``: every function of the NumPy module as an ES module
+        export of the same name, for the live book (deterministic, like :meth:`render`)."""
+        head = [
+            f"// Generated from {self.source} by `make codegen`. Do not edit.",
+            "/**",
+            *(" * " + ln for ln in textwrap.wrap(self.doc.strip() or self.name, 86)),
+            " *",
+            f" * The JavaScript twin of rocketbook/generated/{self.name}.py: every function",
+            f" * was derived and verified in {self.source}; change the chapter and run",
+            " * `make codegen`, never this file.  Each function takes one object of named",
+            " * fields, the Python function's keyword arguments.",
+            " */",
+            "",
+            "function need(name, args, fields) {",
+            "  for (const field of fields) {",
+            '    if (typeof args[field] !== "number") {',
+            "      throw new TypeError(`${name}: field ${field} must be a number, got ` +",
+            "                          `${args[field]}`);",
+            "    }",
+            "  }",
+            "}",
+        ]
+        body = ["\n" + self.functions[n].render_js() for n in sorted(self.functions)]
+        return "\n".join(head) + "\n" + "".join(body)
+
     def render_sympy(self) -> str:
         """The source of ``<name>_sympy.py``: the stored expressions as srepr text."""
         lines = [
@@ -236,12 +302,13 @@ class Module:
 
     def emit(self, mode: str | None = None) -> Path:
         """Check (default) or write (``ROCKETBOOK_CODEGEN=write``) the generated files: the
-        NumPy module and its ``_sympy`` table of expressions.  Returns the NumPy module's
-        path."""
+        NumPy module, its ``_sympy`` table of expressions and its JavaScript twin (an ES
+        module, ``<name>.js``).  Returns the NumPy module's path."""
         mode = mode or os.environ.get(MODE_VARIABLE, "check")
         if mode not in ("check", "write"):
             raise ValueError(f"{MODE_VARIABLE} must be 'check' or 'write', not {mode!r}")
-        for path, new in ((self.path, self.render()), (self.sympy_path, self.render_sympy())):
+        for path, new in ((self.path, self.render()), (self.sympy_path, self.render_sympy()),
+                          (self.js_path, self.render_js())):
             old = path.read_text(encoding="utf-8") if path.exists() else None
             if mode == "write":
                 if old != new:
