@@ -152,6 +152,23 @@ def test_a_fall_begun_in_the_thrust_lands_right_under_weak_drag():
     assert_close(f, ref, rel=1e-9)
 
 
+def test_a_rocket_past_its_rail_that_would_slide_back_leaves_the_rail():
+    """Slanted at 73°, heavy with water, on a 10 cm rail: it passes the rail's end at
+    0.6 m/s, where a longer rail would have held it until it slid back below 10 cm before
+    the jet stopped.  The model read the rail's exit from the phase's end only, missed it
+    and refused the rocket as still on its rail (found by the live book's test against the
+    page's engine, tests/test_live.py); the reference leaves the rail at 0.178 s."""
+    r = rb.WaterRocket(p0=237706.06280419303, fill=0.7444020086125278,
+                       nozzle_area=0.00010999329453872792, dry_mass=0.06501215103063167,
+                       drag_coefficient=0.3105434583131119, launch_angle=73.09111547232462,
+                       rail_length=0.1, air_pulse=True)
+    f, ref = r.fly(), whole_flight_solve_ivp(r, rtol=1e-13)
+    assert f.rail_exit.t < f.water_out.t and f.rail_exit.speed > 0.5
+    assert f.rail_exit.t == pytest.approx(ref["rail_exit_t"], rel=1e-9)
+    assert f.landing is None and math.isnan(ref["landing_t"])   # it sinks below the pad
+    assert_close(f, ref, rel=1e-9, keys=[k for k in whole.REPORTED if "landing" not in k])
+
+
 def test_energy_bookkeeping_balances():
     """Work of the thrust = kinetic + potential + drag + what the ejected mass carried
     (the reference's balance, chapter 12), and the model's own work integrals agree."""

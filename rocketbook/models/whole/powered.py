@@ -288,7 +288,11 @@ def fly_powered(phase, r, a, b, y0, lifted, level, grid, describe):
     segs.append(seg)
     main = seg
     exit_state = np.full((rows, K_STATE), np.nan)
-    exits = ~free & ~stay & ~r["vertical"] & (y[:, S_] > r["rail"])
+    # a rocket may pass the rail's end and, held on a rail that went on, slide back below
+    # it by the phase's end: the nodes show the crossing the end state hides
+    beyond = (y[:, S_] > r["rail"]) | np.any(seg["Y"][..., S_] > r["rail"][:, None, None],
+                                              axis=(1, 2))
+    exits = ~free & ~stay & ~r["vertical"] & beyond
     if exits.any():
         sig = root_rows(exits, seg, seg["Y"][..., S_], seg["start"][:, S_],
                          seg["end"][:, S_], r["rail"], rising=True)
