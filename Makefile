@@ -39,7 +39,7 @@ help:
 	@echo "make lab      JupyterLab on book/ (edit a chapter's parameters cell, rerun)"
 	@echo "make codegen  re-execute deriving chapters, writing rocketbook/generated/"
 	@echo "make fuzz     long property-based run of the accuracy contract (hypothesis)"
-	@echo "make bench    performance benchmark (python -m rocketbook.bench)"
+	@echo "make bench    performance benchmark (python -m rocketbook.bench, the live designer)"
 	@echo "make clean    remove .venv, the build and caches"
 
 venv: $(READY)
@@ -104,6 +104,7 @@ codegen: $(READY)
 
 bench: $(READY)
 	$(PY) -m rocketbook.bench
+	$(PY) tools/bench_live.py
 
 clean:
 	rm -rf $(VENV) book/_build book/jupyter_execute jupyter_execute .jupyter_cache book/.jupyter_cache .pytest_cache .hypothesis build *.egg-info

@@ -110,6 +110,10 @@ html_theme_options = {
     "launch_buttons": {},
     "navigation_with_keys": False,
 }
+# a mode the theme's script accepts: with none it logs a console error on every page
+html_context = {"default_mode": "light"}
+# the book's own icon, from the build (otherwise every page asks for a missing favicon.ico)
+html_favicon = "_static/favicon.svg"
 html_show_sphinx = False
 html_copy_source = True  # the download button offers each chapter's .ipynb
 html_last_updated_fmt = None
@@ -150,7 +154,8 @@ def _cjk_font_dir() -> Path:
 
 def _copy_packaged_static(app, exception) -> None:
     """Copy what the pages load from pinned packages (MathJax, the CJK font and its licence)
-    into the build's _static/, where the HTML expects them."""
+    and from the package (the live figures' generated JavaScript) into the build's
+    _static/, where the HTML expects them."""
     if exception is not None or app.builder.format != "html":
         return
     static = Path(app.outdir) / "_static"
@@ -160,6 +165,11 @@ def _copy_packaged_static(app, exception) -> None:
         dest.parent.mkdir(parents=True, exist_ok=True)
         if not dest.exists() or dest.stat().st_size != src.stat().st_size:
             shutil.copyfile(src, dest)
+    # the live figures: the generated JavaScript and the package's defaults beside the
+    # engine (tools/live.py)
+    import live
+
+    live.assemble(static)
 
 
 # -- Equation numbers from labels ---------------------------------------------------------

@@ -227,3 +227,12 @@ def test_japanese_text_uses_the_books_own_font(built_html, server, browser):
     assert state["declared"] >= 1, "no @font-face for IPAexGothic on the page"
     assert state["loaded"] >= 1, f"IPAexGothic declared but not loaded: {state}"
     assert any(u.endswith("/_static/fonts/ipaexg.ttf") for u in fonts), fonts
+
+
+def test_the_live_designer_flies_the_model(built_html, server, browser):
+    """Chapter 17 in the page: each control moved, results to 1e-6 of the Python model
+    (tests/test_live.py's check)."""
+    from test_live import check_live_designer
+
+    times = check_live_designer(browser, f"{server}/17-rocket-designer.html", "gauge")
+    print(f"designer redraws: median {sorted(times)[len(times) // 2]:.1f} ms")

@@ -1,11 +1,16 @@
 """The live book's scripts, put together for a build or a test: the flight engine and the
 page scripts (book/_static/live/), the generated JavaScript of every deriving chapter
 (rocketbook/generated/*.js) and the paper's defaults, written from the package
-(defaults.js), all under one folder ``live/`` that a page loads as ES modules."""
+(defaults.js), all under one folder ``live/``.
+
+The sources are ES modules (the tests import them one by one).  A page loads them as one
+classic script, ``live/rocketbook-live.js`` (:func:`bundle`), because a browser refuses
+module scripts on a page opened from disk (``file://``), as a student opens the built book."""
 from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -31,13 +36,53 @@ def defaults_js() -> str:
 
 
 def assemble(target: Path) -> Path:
-    """Write ``target/live/`` (flight engine, page scripts, generated/, defaults.js) and
-    return it.  Only the generated modules, never a hand-kept copy of them."""
+    """Write ``target/live/``: the engine and page scripts, ``generated/`` (the generated
+    modules, never a hand-kept copy of them) and ``defaults.js``; return it."""
     live = Path(target) / "live"
-    if live.exists():
-        shutil.rmtree(live)
+    shutil.rmtree(live / "generated", ignore_errors=True)
+    shutil.copytree(SOURCE, live, dirs_exist_ok=True)
     (live / "generated").mkdir(parents=True)
     for path in sorted(GENERATED.glob("*.js")):
         shutil.copy2(path, live / "generated" / path.name)
     (live / "defaults.js").write_text(defaults_js(), encoding="utf-8")
+    (live / BUNDLE).write_text(bundle(live), encoding="utf-8")
     return live
+
+
+BUNDLE = "rocketbook-live.js"
+PAGES = ("designer.js", "figures.js")            # the page scripts, last
+_IMPORT = re.compile(r'^import (?:\* as (\w+)|\{([^}]*)\}) from "\./([\w/.]+)";\n', re.M)
+_EXPORT = re.compile(r"^export (?:function|const) (\w+)", re.M)
+
+
+def bundle(live: Path) -> str:
+    """The modules of ``live`` as one classic script: each module a function of the
+    modules before it, its exports the object it returns.  Only the two forms of import
+    these sources use (``import * as x from "./m.js"``, ``import { a, b } from "./m.js"``)
+    are understood; anything else is refused."""
+    order = [p.relative_to(live).as_posix() for p in sorted((live / "generated").glob("*.js"))]
+    order += ["defaults.js", "flight.js"] + [p for p in PAGES if (live / p).exists()]
+    out = ["// Written by tools/live.py from the modules of _static/live/. Do not edit.",
+           "(function () {", '"use strict";',
+           "// a page with several live figures loads this once per figure: run once",
+           'if (typeof window !== "undefined" && window.rocketbookLoaded) return;',
+           'if (typeof window !== "undefined") window.rocketbookLoaded = true;',
+           "const modules = {};"]
+    for name in order:
+        text = (live / name).read_text(encoding="utf-8")
+        head = []
+        for star, names, target in _IMPORT.findall(text):
+            target = (Path(name).parent / target).as_posix().removeprefix("./")
+            if target not in order[:order.index(name)]:
+                raise ValueError(f"{name} imports {target}, not bundled before it")
+            head.append(f"const {star} = modules[{json.dumps(target)}];" if star else
+                        f"const {{{names.strip()}}} = modules[{json.dumps(target)}];")
+        body = _IMPORT.sub("", text)
+        if re.search(r"^\s*(import|export)\b", _EXPORT.sub("", body), re.M):
+            raise ValueError(f"{name}: an import or export the bundler does not read")
+        exports = _EXPORT.findall(body)
+        body = re.sub(r"^export (function|const) ", r"\1 ", body, flags=re.M)
+        out += [f"// --- {name}", f"modules[{json.dumps(name)}] = (function () {{", *head,
+                body.rstrip("\n"), f"return {{{', '.join(exports)}}};", "})();"]
+    out.append("})();")
+    return "\n".join(out) + "\n"

@@ -55,3 +55,52 @@ def designer_controls(p_atm: float) -> tuple[Control, ...]:
         Control("drag_coefficient", "drag coefficient", "", 0.0, 1.0, 0.05),
         Control("launch_angle", "launch angle", "°", 30.0, 90.0, 1.0, digits=0),
     )
+
+
+@dataclass(frozen=True)
+class Result:
+    """A number the live figure shows: ``key`` is ``event.field`` of the flight
+    (``data-result``), shown as ``value·scale`` in ``unit`` with ``digits`` decimals."""
+
+    key: str
+    unit: str
+    digits: int
+    scale: float = 1.0
+
+
+DESIGNER_RESULTS = (Result("apex.height", "m", 1), Result("landing.downrange", "m", 1),
+                    Result("burnout.t", "s", 3), Result("landing.t", "s", 2))
+
+
+def figure_html(figure: str, base: dict, opening: dict, controls, results,
+                fills=()) -> str:
+    """The live figure's place in the page: its settings as JSON (the chapter's design and
+    fixed parameters, the controls' ranges) and the scripts that build it (loaded once
+    however many figures a page has).  Every option
+    value in SI units, as ``WaterRocket`` takes it."""
+    import json
+    from dataclasses import asdict
+
+    names = {c.option for c in controls}
+    missing = names - set(opening)
+    if missing:
+        raise ValueError(f"opening design lacks {sorted(missing)}")
+    config = dict(figure=figure, base=base, opening=opening,
+                  controls=[asdict(c) for c in controls],
+                  results=[asdict(r) for r in results], fills=[float(f) for f in fills])
+    text = json.dumps(config).replace("</", "<\\/")      # safe inside <script>
+    return (f'<div class="rb-live" data-figure="{figure}">'
+            f'<script type="application/json">{text}</script>'
+            '<div class="rb-live-body"></div></div>'
+            '<link rel="stylesheet" href="_static/vendor/uplot/uPlot.min.css">'
+            # classic scripts, deferred: they run in order once the page (the words list
+            # after the figure included) is parsed, from a server or from disk alike
+            '<script defer src="_static/vendor/uplot/uPlot.iife.min.js"></script>'
+            '<script defer src="_static/live/rocketbook-live.js"></script>')
+
+
+def designer_fills(n_fills: int):
+    """The water fractions of the designer's apex-against-fill panel."""
+    import numpy as np
+
+    return np.linspace(0.02, 0.8, n_fills)

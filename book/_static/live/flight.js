@@ -221,7 +221,11 @@ function locate(f, g, y, h, g0, g1) {
   return { tau: hi, y: best };
 }
 
-export function fly(options = {}) {
+// `until`: "landing" (the whole flight) or "apex" (stop there: a sweep of apexes).
+export function fly(options = {}, { until = "landing" } = {}) {
+  if (until !== "landing" && until !== "apex") {
+    throw new RangeError(`until must be "landing" or "apex", got ${until}`);
+  }
   const r = prepare(options);
   const events = { liftoff: null, water_out: null, burnout: null, rail_exit: null,
                    apex: null, landing: null };
@@ -306,7 +310,7 @@ export function fly(options = {}) {
       if (best === null || y[2] > best.y[2]) best = { t, y: y.slice(), onRail };
       if (phase === "coast") {
         descending = true;
-        if (!(y[2] > 0)) break;               // an apex at or below the launch height
+        if (!(y[2] > 0) || until === "apex") break;   // (at or below the launch height)
       }
     } else if (hit.name === "land") {
       record("landing", t, y);

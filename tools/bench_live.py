@@ -1,0 +1,101 @@
+"""`make bench`'s browser lines: chapter 17's live designer in headless Chromium.
+
+The designer's page is put together as the book does it (tools/live.py, the chapter's
+parameters cell, rocketbook.teaching.live), so no build of the book is needed; prints the
+median of one redraw (the six controls' flight and the apex-against-fill curve, the charts
+drawn) and of one flight, against the Python model's flight of the same design measured in
+the same run."""
+from __future__ import annotations
+
+import json
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import live  # noqa: E402
+from chromium import ARGS, CHROMIUM, serve  # noqa: E402
+
+REPO = Path(__file__).resolve().parent.parent
+CHAPTER = REPO / "book" / "17-rocket-designer.ipynb"
+REDRAWS = 21
+
+
+def chapter_parameters() -> dict:
+    """The names the chapter's parameters cell assigns (plain assignments only)."""
+    nb = json.loads(CHAPTER.read_text(encoding="utf-8"))
+    cell = next(c for c in nb["cells"] if "parameters" in c["metadata"].get("tags", ()))
+    names: dict = {}
+    exec("".join(cell["source"]), {}, names)
+    return names
+
+
+def main() -> None:
+    import rocketbook as rb
+    from rocketbook.teaching import live as controls
+
+    p = chapter_parameters()
+    base = dict(p_atm=p["p_atm"], bottle_area=p["bottle_area"], length=p["length"],
+                air_pulse=True, frontal_area=p["bottle_area"], rail_length=p["rail_length"])
+    opening = dict(p0=p["p0"], fill=p["fill"], nozzle_area=np.pi * p["nozzle_diameter"]**2 / 4,
+                   dry_mass=p["dry_mass"], drag_coefficient=p["drag_coefficient"],
+                   launch_angle=p["launch_angle"])
+    html = controls.figure_html("designer", base, opening, controls.designer_controls(p["p_atm"]),
+                                controls.DESIGNER_RESULTS,
+                                fills=controls.designer_fills(p["n_fills"]))
+    from playwright.sync_api import sync_playwright
+
+    with tempfile.TemporaryDirectory() as tmp:
+        root = Path(tmp)
+        live.assemble(root / "_static")
+        vendor = REPO / "book" / "_static" / "vendor"
+        import shutil
+        shutil.copytree(vendor, root / "_static" / "vendor")
+        (root / "designer.html").write_text(
+            '<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">'
+            f"<body style='width:1000px'>{html}</body>", encoding="utf-8")
+        with serve(root) as url, sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS,
+                                         headless=True)
+            page = browser.new_page(viewport={"width": 1280, "height": 900})
+            page.goto(f"{url}/designer.html")
+            page.wait_for_selector(".rb-live[data-redraws]")
+            redraw = page.evaluate("""(n) => {
+                const root = document.querySelector('.rb-live');
+                const out = [];
+                for (let i = 0; i < n; i++) {
+                  const t0 = performance.now(); root.rocketbookRedraw();
+                  out.push(performance.now() - t0);
+                }
+                return out;
+            }""", REDRAWS)
+            one = page.evaluate("""([o, n]) => {
+                const out = [];
+                for (let i = 0; i < n; i++) {
+                  const t0 = performance.now(); window.rocketbook.fly(o);
+                  out.push(performance.now() - t0);
+                }
+                return out;
+            }""", [{**base, **opening}, 200])
+            browser.close()
+    rocket = rb.WaterRocket(**base, **opening)
+    py = []
+    for _ in range(21):
+        t0 = time.perf_counter()
+        rocket.fly()
+        py.append((time.perf_counter() - t0) * 1e3)
+    med = statistics.median
+    print(f"live designer redraw (Chromium, {len(opening)} controls + "
+          f"{p['n_fills']} fills, charts): median {med(redraw):.1f} ms "
+          f"(target < 50 ms){'' if med(redraw) < 50 else '  NOT MET'}")
+    print(f"live fly() of the opening design: median {med(one):.2f} ms in the page; "
+          f"rb.WaterRocket(...).fly() in this run {med(py):.2f} ms "
+          f"(ratio {med(py) / med(one):.1f}x)")
+
+
+if __name__ == "__main__":
+    main()
