@@ -229,10 +229,14 @@ def test_japanese_text_uses_the_books_own_font(built_html, server, browser):
     assert any(u.endswith("/_static/fonts/ipaexg.ttf") for u in fonts), fonts
 
 
-def test_the_live_designer_flies_the_model(built_html, server, browser):
-    """Chapter 17 in the page: each control moved, results to 1e-6 of the Python model
-    (tests/test_live.py's check)."""
-    from test_live import check_live_designer
+LIVE_PAGES = ("02-water-flight", "09-drag-coast", "11-distance", "17-rocket-designer")
 
-    times = check_live_designer(browser, f"{server}/17-rocket-designer.html", "gauge")
-    print(f"designer redraws: median {sorted(times)[len(times) // 2]:.1f} ms")
+
+@pytest.mark.parametrize("name", LIVE_PAGES)
+def test_live_figures_fly_the_model(built_html, server, browser, name):
+    """Each chapter's live figure in the page: every control moved, every shown result
+    to 1e-6 of the Python model (tests/test_live.py's check)."""
+    from test_live import check_live_figures
+
+    times = check_live_figures(browser, f"{server}/{name}.html", {"p0": "gauge"})
+    assert times

@@ -137,3 +137,18 @@ def test_search_finds_japanese_and_english_words(built_ja):
         assert word in terms, f"{word!r} not in the Japanese edition's search index"
     glued = [t for t in terms if len(t) > 40]
     assert not glued, f"index terms that are not words: {glued[:5]}"
+
+
+@pytest.mark.parametrize("name", ("02-water-flight", "09-drag-coast", "11-distance",
+                                  "17-rocket-designer"))
+def test_japanese_live_figures_fly_the_model(built_ja, browser, name):
+    """The live figures of the Japanese edition, opened from disk as a reader opens the
+    built book: the same checks as the English pages (tests/test_live.py), the words from
+    the catalogues (the pressure is a ゲージ圧)."""
+    from test_live import check_live_figures
+
+    proc, html = built_ja
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    page = (html / f"{name}.html").read_text(encoding="utf-8")
+    assert "ライブの図の言葉" in page                   # the words list is translated
+    assert check_live_figures(browser, (html / f"{name}.html").as_uri(), {"p0": "ゲージ"})

@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook.teaching.live import designer_controls
+from rocketbook.teaching.live import designer_controls, gauge_pressure, water_fraction
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tools"))
 
-DESIGNS = 40
+DESIGNS = 60
 RTOL = 1e-6
 # chapter 17's rocket: the paper's bottle with the air pulse and drag, on a 0.1 m rail
 BASE = dict(p_atm=1.0e5, bottle_area=0.0064, length=0.25, air_pulse=True,
@@ -59,14 +59,22 @@ def live_page(browser, tmp_path_factory):
 
 
 def random_designs(n, seed=19):
+    """Designs across the live figures' controls: chapter 17's six, with and without the
+    air's mass on board, and the paper's model under chapter 2's two (the pressure and the
+    water fraction, every option off)."""
     rng = np.random.default_rng(seed)
     designs = []
-    for _ in range(n):
-        d = dict(BASE)
+    for k in range(n):
+        if k % 4 == 3:                               # the paper's model (chapter 2)
+            d = {c.option: c.to_si(rng.uniform(c.low, c.high))
+                 for c in (gauge_pressure(1e5), water_fraction(0.02, 0.9))}
+            designs.append(d)
+            continue
+        d = dict(BASE, air_mass=bool(rng.random() < 0.5))
         for c in designer_controls(BASE["p_atm"]):
             shown = rng.uniform(c.low, c.high)
             if c.option == "launch_angle" and rng.random() < 0.25:
-                shown = 90.0                                   # a quarter vertical
+                shown = 90.0                                   # some vertical
             d[c.option] = c.to_si(shown)
         designs.append(d)
     return designs
@@ -118,7 +126,7 @@ def test_the_page_flies_the_python_model_to_1e_6(live_page):
           f"worst relative {worst:.2e}")
 
 
-# --- the live designer in the built book (test_browser.py and test_japanese.py call this) ----
+# --- the live figures in the built book (test_browser.py and test_japanese.py call this) ----
 
 def _scales(py):
     present = [py[name] for name in EVENTS if py[name] is not None]
@@ -128,14 +136,27 @@ def _scales(py):
                 downrange=max([tallest] + [abs(e.downrange) for e in present]))
 
 
-def check_live_designer(browser, url, gauge_word):
-    """Chapter 17's page at ``url``: six controls named by data-option with the safe
-    pressure limit, each moved in turn; after every move the shown results (data-value)
-    are the Python model's for the controls' design to 1e-6, and the charts have changed.
-    No console error, no request outside the build.  Returns the redraw times [ms]."""
+MOVE = """(root, [option, value]) => {
+    const input = root.querySelector(`input[data-option='${option}']`);
+    input.value = String(value);
+    const t0 = performance.now();
+    root.rocketbookRedraw();                  // timed: one redraw
+    const ms = performance.now() - t0;
+    input.dispatchEvent(new Event('input'));  // and as a student's move does it
+    return ms;
+}"""
+
+
+def check_live_figures(browser, url, labels):
+    """Every live figure of the page at ``url``: its controls named by data-option (a
+    pressure stops at the safe gauge limit), each moved in turn; after every move each
+    shown result (data-value) is the Python model's for its line's design to 1e-6, and the
+    charts have changed.  ``labels`` maps options to a word their label must hold.  No
+    console error, no request outside the build.  Returns the redraw times [ms]."""
     from urllib.parse import urlsplit
 
     from rocketbook.teaching import safety
+    from rocketbook.teaching.live import Control
 
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     errors, outside = [], []
@@ -143,62 +164,68 @@ def check_live_designer(browser, url, gauge_word):
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
     page.on("request", lambda q: None if q.url.startswith(origin) else outside.append(q.url))
+    flown = {}
+
+    def model(design):
+        key = tuple(sorted(design.items()))
+        if key not in flown:
+            flown[key] = python_events(design)
+        return flown[key]
+
     try:
         page.goto(url, wait_until="load")
-        page.wait_for_selector(".rb-live[data-redraws]", timeout=30_000)
-        config = page.evaluate("""() => JSON.parse(document.querySelector(
-            ".rb-live script[type='application/json']").textContent)""")
-        controls = {c.option: c for c in designer_controls(config["base"]["p_atm"])}
-        inputs = page.query_selector_all(".rb-live input[data-option]")
-        assert [i.get_attribute("data-option") for i in inputs] == list(controls)
-        pressure = page.query_selector(".rb-live input[data-option='p0']")
-        limit = controls["p0"].to_si(float(pressure.get_attribute("max")))
-        assert limit - config["base"]["p_atm"] == pytest.approx(safety.SAFE_GAUGE_PRESSURE)
-        label = pressure.evaluate("e => e.closest('label').textContent")
-        assert gauge_word in label, label
-        assert page.evaluate("document.querySelector('.tag_rb-static-figure .cell_output')"
-                             ".offsetParent") is None        # the static figure gives way
-        charts = page.query_selector(".rb-live-charts")
-        before = charts.screenshot()
+        page.wait_for_function("[...document.querySelectorAll('.rb-live')].length > 0 && "
+                               "[...document.querySelectorAll('.rb-live')]"
+                               ".every(r => r.dataset.redraws)", timeout=30_000)
+        static = page.query_selector_all(".tag_rb-static-figure .cell_output")
+        assert all(s.evaluate("e => e.offsetParent") is None for s in static)
         times, checked = [], 0
-        for k, (option, c) in enumerate(controls.items()):
-            shown = c.low + (0.3 + 0.1 * k) * (c.high - c.low)
-            shown = c.low + round((shown - c.low) / c.step) * c.step
-            count = int(page.get_attribute(".rb-live", "data-redraws"))
-            ms = page.evaluate("""([option, value]) => {
-                const input = document.querySelector(
-                    `.rb-live input[data-option='${option}']`);
-                input.value = String(value);
-                const t0 = performance.now();
-                document.querySelector(".rb-live").rocketbookRedraw();
-                return performance.now() - t0;
-            }""", [option, shown])
-            times.append(ms)
-            page.evaluate("""([option, value]) => {
-                const input = document.querySelector(
-                    `.rb-live input[data-option='${option}']`);
-                input.dispatchEvent(new Event('input'));
-            }""", [option, shown])
-            page.wait_for_function(f"Number(document.querySelector('.rb-live')"
-                                   f".dataset.redraws) >= {count + 2}")
-            design = dict(config["base"])
-            for i in inputs:
-                ctl = controls[i.get_attribute("data-option")]
-                design[ctl.option] = ctl.to_si(float(i.evaluate("e => e.value")))
-            py = python_events(design)
-            assert "error" not in py, (py, design)
-            scales = _scales(py)
-            for span in page.query_selector_all(".rb-live [data-result]"):
-                event, field = span.get_attribute("data-result").split(".")
-                want = getattr(py[event], field)
-                have = float(span.get_attribute("data-value"))
-                assert abs(have - want) <= RTOL * scales[field], (option, event, field,
-                                                                  have, want)
-                checked += 1
-            after = charts.screenshot()
-            assert after != before, f"moving {option} left the charts as they were"
-            before = after
-        assert checked >= len(controls) * 4
+        for n, root in enumerate(page.query_selector_all(".rb-live")):
+            config = root.evaluate("""r => JSON.parse(r.querySelector(
+                "script[type='application/json']").textContent)""")
+            controls = [Control(**c) for c in config["controls"]]
+            inputs = root.query_selector_all("input[data-option]")
+            assert [i.get_attribute("data-option") for i in inputs] == [
+                c.option for c in controls]
+            for c, i in zip(controls, inputs):
+                label = i.evaluate("e => e.closest('label').textContent")
+                assert labels.get(c.option, "") in label, label
+                if c.option == "p0":
+                    top = c.to_si(float(i.get_attribute("max"))) - config["base"]["p_atm"]
+                    assert top == pytest.approx(safety.SAFE_GAUGE_PRESSURE)
+            charts = root.query_selector(".rb-live-charts")
+            before = charts.screenshot()
+            opening = {**config["base"], **config["opening"]}
+            for k, (c, i) in enumerate(zip(controls, inputs)):
+                # a value on the slider's steps, away from where it stands
+                was = float(i.evaluate("e => e.value"))
+                for fraction in (0.3 + 0.1 * k, 0.85 - 0.1 * k, 0.05):
+                    shown = c.low + round(fraction * (c.high - c.low) / c.step) * c.step
+                    if abs(shown - was) > c.step / 2:
+                        break
+                count = int(root.get_attribute("data-redraws"))
+                times.append(root.evaluate(MOVE, [c.option, shown]))
+                page.wait_for_function(
+                    f"Number(document.querySelectorAll('.rb-live')[{n}].dataset.redraws)"
+                    f" >= {count + 2}")
+                now = dict(config["base"])
+                for ctl, i in zip(controls, inputs):
+                    now[ctl.option] = ctl.to_si(float(i.evaluate("e => e.value")))
+                for span in root.query_selector_all("[data-result]"):
+                    line = config["lines"][span.get_attribute("data-line") or "now"]
+                    design = {**(opening if line["opening"] else now), **(line["set"] or {})}
+                    py = model(design)
+                    assert "error" not in py, (py, design)
+                    event, field = span.get_attribute("data-result").split(".")
+                    want = getattr(py[event], field)
+                    have = float(span.get_attribute("data-value"))
+                    assert abs(have - want) <= RTOL * _scales(py)[field], (
+                        config["figure"], c.option, line["key"], event, field, have, want)
+                    checked += 1
+                after = charts.screenshot()
+                assert after != before, f"moving {c.option} left the charts as they were"
+                before = after
+            assert checked >= len(controls) * len(config["results"])
         assert not errors and not outside, (errors, outside)
         return times
     finally:

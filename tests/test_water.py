@@ -279,3 +279,20 @@ def test_bottle_geometry_is_a_cylinder_of_the_bottles_volume():
             bottle_geometry(*bad)
     with pytest.raises(ValueError, match="discharge_coefficient"):
         bottle_geometry(0.002, 0.1, 0.02, 1.5)
+
+
+def test_a_rocket_burning_out_below_the_pad_on_its_way_down_does_not_land():
+    """The jet stops with 0.83 kg of water on board after the rocket has sunk below the
+    pad (at 1.6 atm, fill 0.65): the paper's parabola from burnout back to h = 0 has its
+    roots before burnout.  The Flight took the later one anyway and reported a landing
+    0.12 s before the burnout (found by the live book's test, tests/test_live.py); now
+    there is none, as in the whole flight's reference."""
+    from rocketbook.reference.whole_flight import whole_flight_solve_ivp
+
+    r = rb.WaterRocket(p0=159876.9607395608, fill=0.6549317878697094)
+    f = r.fly()
+    assert f.burnout.height < 0 and f.burnout.velocity < 0
+    assert f.landing is None
+    assert np.isnan(whole_flight_solve_ivp(r)["landing_t"])
+    g = rb.WaterRocket().fly()             # the paper's case lands after its burnout
+    assert g.landing.t > g.burnout.t

@@ -44,9 +44,10 @@ def main() -> None:
     opening = dict(p0=p["p0"], fill=p["fill"], nozzle_area=np.pi * p["nozzle_diameter"]**2 / 4,
                    dry_mass=p["dry_mass"], drag_coefficient=p["drag_coefficient"],
                    launch_angle=p["launch_angle"])
-    html = controls.figure_html("designer", base, opening, controls.designer_controls(p["p_atm"]),
+    html = controls.figure_html("designer", base, opening,
+                                controls.designer_controls(p["p_atm"]),
                                 controls.DESIGNER_RESULTS,
-                                fills=controls.designer_fills(p["n_fills"]))
+                                controls.designer_charts(controls.designer_fills(p["n_fills"])))
     from playwright.sync_api import sync_playwright
 
     with tempfile.TemporaryDirectory() as tmp:

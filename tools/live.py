@@ -50,7 +50,7 @@ def assemble(target: Path) -> Path:
 
 
 BUNDLE = "rocketbook-live.js"
-PAGES = ("designer.js", "figures.js")            # the page scripts, last
+PAGES = ("figures.js",)                         # the page script, last
 _IMPORT = re.compile(r'^import (?:\* as (\w+)|\{([^}]*)\}) from "\./([\w/.]+)";\n', re.M)
 _EXPORT = re.compile(r"^export (?:function|const) (\w+)", re.M)
 

@@ -119,10 +119,12 @@ class Flight:
             object.__setattr__(self, "water_out", self.burnout)
         if self.landing is None and self.coast_path is None:
             b = self.burnout
-            # the paper's coast: a parabola from burnout back to the launch height
+            # the paper's coast: a parabola from burnout back to the launch height, its
+            # later root; none when that lies before burnout (a rocket that burns out below
+            # the pad on its way down, as the whole flight's coast has it)
             disc = b.velocity**2 + 2 * self.g * b.height
             dt = (b.velocity + np.sqrt(disc)) / self.g if disc >= 0 else np.nan
-            if np.isfinite(dt):
+            if np.isfinite(dt) and dt > 0:
                 object.__setattr__(self, "landing", Event(
                     b.t + float(dt), 0.0, float(b.velocity - self.g * dt)))
 

@@ -41,53 +41,117 @@ class Control:
         return (si - self.offset) / self.scale
 
 
+def gauge_pressure(p_atm: float, low: float = 0.2) -> Control:
+    """``p0`` as a pump's gauge reads it, in bar above ``p_atm``, up to the book's safe
+    gauge pressure (chapter 16)."""
+    return Control("p0", "gauge pressure", "bar", low, safety.SAFE_GAUGE_PRESSURE / 1e5, 0.1,
+                   scale=1e5, offset=p_atm, digits=1)
+
+
+def water_fraction(low: float = 0.05, high: float = 0.8) -> Control:
+    return Control("fill", "water fraction", "", low, high, 0.01)
+
+
+def nozzle_diameter(low: float = 8.0, high: float = 22.0) -> Control:
+    """``nozzle_area`` set by its diameter, in mm."""
+    return Control("nozzle_area", "nozzle diameter", "mm", low, high, 0.5, scale=1e-3,
+                   diameter=True, digits=1)
+
+
+def dry_mass(low: float = 50.0, high: float = 300.0) -> Control:
+    return Control("dry_mass", "dry mass", "g", low, high, 5.0, scale=1e-3, digits=0)
+
+
+def drag_coefficient(high: float = 1.0) -> Control:
+    return Control("drag_coefficient", "drag coefficient", "", 0.0, high, 0.05)
+
+
+def launch_angle(low: float = 30.0, high: float = 90.0) -> Control:
+    return Control("launch_angle", "launch angle", "°", low, high, 1.0, digits=0)
+
+
 def designer_controls(p_atm: float) -> tuple[Control, ...]:
-    """Chapter 17's six controls.  The pressure is shown as a pump's gauge reads it, in bar,
-    and stops at the book's safe gauge pressure (chapter 16)."""
-    safe_bar = safety.SAFE_GAUGE_PRESSURE / 1e5
-    return (
-        Control("p0", "gauge pressure", "bar", 0.2, safe_bar, 0.1, scale=1e5, offset=p_atm,
-                digits=1),
-        Control("fill", "water fraction", "", 0.05, 0.8, 0.01),
-        Control("nozzle_area", "nozzle diameter", "mm", 8.0, 22.0, 0.5, scale=1e-3,
-                diameter=True, digits=1),
-        Control("dry_mass", "dry mass", "g", 50.0, 300.0, 5.0, scale=1e-3, digits=0),
-        Control("drag_coefficient", "drag coefficient", "", 0.0, 1.0, 0.05),
-        Control("launch_angle", "launch angle", "°", 30.0, 90.0, 1.0, digits=0),
-    )
+    """Chapter 17's six controls."""
+    return (gauge_pressure(p_atm), water_fraction(), nozzle_diameter(), dry_mass(),
+            drag_coefficient(), launch_angle())
 
 
 @dataclass(frozen=True)
 class Result:
     """A number the live figure shows: ``key`` is ``event.field`` of the flight
-    (``data-result``), shown as ``value·scale`` in ``unit`` with ``digits`` decimals."""
+    (``data-result``) of the controls' design, or of the design of :class:`Line` ``line``
+    (``data-line``), shown as ``value·scale`` in ``unit`` with ``digits`` decimals."""
 
     key: str
     unit: str
     digits: int
     scale: float = 1.0
+    line: str | None = None
 
+
+@dataclass(frozen=True)
+class Line:
+    """A line of a live chart: the design of the controls (``now``), the page's opening
+    design (``opening``), or either with some options set (``set``)."""
+
+    key: str
+    opening: bool = False
+    set: dict | None = None
+
+
+@dataclass(frozen=True)
+class Chart:
+    """A live chart: a time series of the flight (``x`` "t" or "downrange", ``y`` "height"
+    or "thrust", ``until`` "landing" or "burnout"), or, with ``sweep`` = (option, values),
+    the result ``y`` (e.g. "apex.height") of each value of that option, the controls'
+    choice marked (``mark``).  ``lines`` name :class:`Line` keys."""
+
+    key: str
+    y: str
+    lines: tuple
+    x: str = "t"
+    until: str = "landing"
+    sweep: tuple | None = None
+    mark: bool = True
+
+    def as_json(self) -> dict:
+        out = dict(key=self.key, y=self.y, lines=list(self.lines), x=self.x,
+                   until=self.until, mark=self.mark)
+        if self.sweep is not None:
+            option, values = self.sweep
+            out["sweep"] = dict(option=option, values=[float(v) for v in values])
+        return out
+
+
+NOW, OPENING = Line("now"), Line("opening", opening=True)
 
 DESIGNER_RESULTS = (Result("apex.height", "m", 1), Result("landing.downrange", "m", 1),
                     Result("burnout.t", "s", 3), Result("landing.t", "s", 2))
 
 
-def figure_html(figure: str, base: dict, opening: dict, controls, results,
-                fills=()) -> str:
+def figure_html(figure: str, base: dict, opening: dict, controls, results, charts,
+                lines=(NOW, OPENING)) -> str:
     """The live figure's place in the page: its settings as JSON (the chapter's design and
-    fixed parameters, the controls' ranges) and the scripts that build it (loaded once
-    however many figures a page has).  Every option
-    value in SI units, as ``WaterRocket`` takes it."""
+    fixed parameters, the controls' ranges, the results and charts it shows) and the
+    scripts that build it (run once however many figures a page has).  Every option value
+    in SI units, as ``WaterRocket`` takes it."""
     import json
     from dataclasses import asdict
 
-    names = {c.option for c in controls}
-    missing = names - set(opening)
+    missing = {c.option for c in controls} - set(opening)
     if missing:
         raise ValueError(f"opening design lacks {sorted(missing)}")
+    by_key = {line.key: asdict(line) for line in lines}
+    if "now" not in by_key:
+        raise ValueError("a live figure needs the line 'now' (the controls' design)")
+    named = {k for c in charts for k in c.lines} | {r.line for r in results if r.line}
+    if named - set(by_key):
+        raise ValueError(f"charts or results name lines {sorted(named - set(by_key))} "
+                         "that are not defined")
     config = dict(figure=figure, base=base, opening=opening,
                   controls=[asdict(c) for c in controls],
-                  results=[asdict(r) for r in results], fills=[float(f) for f in fills])
+                  results=[asdict(r) for r in results], lines=by_key,
+                  charts=[c.as_json() for c in charts])
     text = json.dumps(config).replace("</", "<\\/")      # safe inside <script>
     return (f'<div class="rb-live" data-figure="{figure}">'
             f'<script type="application/json">{text}</script>'
@@ -97,6 +161,13 @@ def figure_html(figure: str, base: dict, opening: dict, controls, results,
             # after the figure included) is parsed, from a server or from disk alike
             '<script defer src="_static/vendor/uplot/uPlot.iife.min.js"></script>'
             '<script defer src="_static/live/rocketbook-live.js"></script>')
+
+
+def designer_charts(fills) -> tuple:
+    """Chapter 17's three panels: thrust and height against time, apex against fill."""
+    return (Chart("thrust", "thrust", ("now", "opening"), until="burnout"),
+            Chart("height", "height", ("now", "opening")),
+            Chart("apex", "apex.height", ("now", "opening"), sweep=("fill", fills)))
 
 
 def designer_fills(n_fills: int):

@@ -9,11 +9,11 @@
 // {t, height, velocity (upward), downrange, speed} or null where it does not occur, and
 // the series it drew.  tests/test_live.py checks it against WaterRocket(**options).fly().
 import * as wj from "./generated/water_jet.js";
-import * as wf from "./generated/water_flight.js";
 import * as ap from "./generated/air_pulse.js";
 import * as gj from "./generated/gas_jet.js";
 import * as cb from "./generated/compressible_bernoulli.js";
 import * as dr from "./generated/drag.js";
+import * as rj from "./generated/real_jet.js";
 import { DEFAULTS, GAS } from "./defaults.js";
 
 // The integrator's tolerance: Dormand-Prince 5(4) steps held to 1e-10 of each state's
@@ -22,7 +22,7 @@ const RTOL = 1e-10;
 const ATOL = 1e-10;
 const MAX_STEPS = 200000;
 const SUPPORTED = new Set([...Object.keys(DEFAULTS), "air_pulse", "drag_coefficient",
-  "frontal_area", "air_density", "launch_angle", "rail_length"]);
+  "frontal_area", "air_density", "launch_angle", "rail_length", "air_mass"]);
 
 function fail(name, range, value) {
   throw new RangeError(`${name} must be ${range}, got ${value}`);
@@ -37,7 +37,11 @@ export function prepare(options = {}) {
     }
   }
   const o = { ...DEFAULTS, air_pulse: false, drag_coefficient: 0, frontal_area: null,
-              air_density: null, launch_angle: 90, rail_length: 0, ...options };
+              air_density: null, launch_angle: 90, rail_length: 0, air_mass: false,
+              ...options };
+  for (const name of ["air_pulse", "air_mass"]) {
+    if (typeof o[name] !== "boolean") fail(name, "true or false", o[name]);
+  }
   for (const name of ["p0", "bottle_area", "length", "nozzle_area", "dry_mass", "T0",
                       "rho", "g"]) {
     if (!(o[name] > 0 && Number.isFinite(o[name]))) fail(name, "> 0", o[name]);
@@ -65,6 +69,9 @@ export function prepare(options = {}) {
     : o.air_density;
   if (!(r.rho_a >= 0)) fail("air_density", ">= 0", r.rho_a);
   r.x0 = o.length * (1 - o.fill);
+  // the air on board (chapter 10): its mass rides with the water, then leaves with it
+  r.m_air = o.air_mass ? rj.air_mass({ P: o.p0, R: GAS.R, T: o.T0,
+                                       V_0: o.bottle_area * r.x0, m_0: GAS.molar_mass }) : 0;
   r.x_e = wj.jet_stop_position({ P_0: o.p0, P_A: o.p_atm, gamma: o.gamma, x_0: r.x0 });
   r.jet_stops = r.x_e < o.length;
   r.vertical = o.launch_angle === 90;
@@ -86,6 +93,9 @@ export function prepare(options = {}) {
   return r;
 }
 
+// The rocket's mass in the air pulse: the bottle's air counts when air_mass is on.
+const airborne = (r, rho) => (r.air_mass ? r.dry_mass + rho * r.V_b : r.dry_mass);
+
 // The smallest |w| a rate is evaluated at: the rates of the square-root variables are
 // even in w, and their ratio to w is finite at w = 0, so this keeps 0/0 away exactly.
 const TINY = 1e-150;
@@ -101,8 +111,8 @@ const PHASES = {
         S_1: r.bottle_area, gamma: r.gamma, rho: r.rho, x, d_e: a * a });
       const u = xdot * r.bottle_area / r.nozzle_area;        // the jet, by continuity
       return { dq: -xdot / (2 * a), thrust: r.rho * r.nozzle_area * u * u,
-               mass: wf.rocket_mass({ L: r.length, M_0: r.dry_mass, S_1: r.bottle_area,
-                                      rho: r.rho, x: r.x_e - w * w }) };
+               mass: rj.rocket_mass_with_air({ L: r.length, M_0: r.dry_mass,
+                 S_1: r.bottle_area, m_a: r.m_air, rho: r.rho, x: r.x_e - w * w }) };
     },
     // the water is out (x = L), or the jet stops first (w = 0, x = x_e < L)
     end: r => (r.jet_stops ? 0 : Math.sqrt(r.x_e - r.length)),
@@ -114,7 +124,7 @@ const PHASES = {
       const P = r.P_1 * Math.pow(rho / r.rho_1, r.gamma);
       const rate = gj.density_rate_choked({ P, S: r.nozzle_area, V_0: r.V_b,
                                             gamma: r.gamma, rho });
-      return { dq: rate / rho, mass: r.dry_mass,
+      return { dq: rate / rho, mass: airborne(r, rho),
                thrust: ap.thrust_choked({ P, P_A: r.p_atm, S: r.nozzle_area,
                                           gamma: r.gamma }) };
     },
@@ -129,7 +139,7 @@ const PHASES = {
       const e_A = r.p_atm * Math.expm1(r.gamma * Math.log1p(a * a / r.rho_b));
       const rate = gj.density_rate_subsonic_excess({ P_A: r.p_atm, S: r.nozzle_area,
         V_0: r.V_b, gamma: r.gamma, rho, e_A });
-      return { dq: rate / (2 * a), mass: r.dry_mass,
+      return { dq: rate / (2 * a), mass: airborne(r, r.rho_b + w * w),
                thrust: ap.thrust_subsonic({ P: r.p_atm + e_A, P_A: r.p_atm,
                                             S: r.nozzle_area, gamma: r.gamma }) };
     },
@@ -194,8 +204,20 @@ function rkStep(f, y, h) {
     const scale = ATOL + RTOL * Math.max(Math.abs(y[i]), Math.abs(ys[i]));
     err = Math.max(err, Math.abs(h * e) / scale);
   }
-  return { y: ys, err };
+  return { y: ys, err, f0: k[0], f1: k[6] };
 }
+
+// The state at tau within a step (0 < tau < h), from both ends' values and slopes (cubic
+// Hermite): only to draw the series between the steps, never for a reported number.
+function between(y0, f0, y1, f1, h, tau) {
+  const s = tau / h, s2 = s * s, s3 = s2 * s;
+  const a = 2 * s3 - 3 * s2 + 1, b = s3 - 2 * s2 + s, c = -2 * s3 + 3 * s2, d = s3 - s2;
+  return y0.map((v, i) => a * v + b * h * f0[i] + c * y1[i] + d * h * f1[i]);
+}
+
+// The drawn series has a point at least this often [s]: a coast without drag is a
+// parabola, which the integrator crosses in a few long steps.
+const DRAW_STEP = 0.02;
 
 // The root of g(step(y, tau)) for tau in (0, h], g(y) and g(step(y, h)) of opposite signs
 // (Illinois false position): a shorter step from y is at least as accurate as the
@@ -221,8 +243,9 @@ function locate(f, g, y, h, g0, g1) {
   return { tau: hi, y: best };
 }
 
-// `until`: "landing" (the whole flight) or "apex" (stop there: a sweep of apexes).
-export function fly(options = {}, { until = "landing" } = {}) {
+// `until`: "landing" (the whole flight) or "apex" (stop there: a sweep of apexes);
+// `series`: false leaves the drawn series empty (a sweep needs only the events).
+export function fly(options = {}, { until = "landing", series: draw = true } = {}) {
   if (until !== "landing" && until !== "apex") {
     throw new RangeError(`until must be "landing" or "apex", got ${until}`);
   }
@@ -245,6 +268,7 @@ export function fly(options = {}, { until = "landing" } = {}) {
     return thrust - mass * r.g * r.sin0;
   };
   const sample = (tt, yy, thrust) => {
+    if (!draw) return;
     series.t.push(tt); series.height.push(yy[2]); series.downrange.push(yy[1]);
     series.velocity.push(upward(yy)); series.thrust.push(thrust);
     series.phase.push(phase);
@@ -274,7 +298,7 @@ export function fly(options = {}, { until = "landing" } = {}) {
         watch.push({ name: "top", g: upward, dir: -1 });
       }
     }
-    const { y: y1, err } = rkStep(f, y, h);
+    const { y: y1, err, f0, f1 } = rkStep(f, y, h);
     if (++steps > MAX_STEPS) throw new Error("fly: the flight did not end");
     if (!(err <= 1)) {
       h *= Math.max(0.2, 0.9 * Math.pow(err, -0.2));
@@ -292,6 +316,14 @@ export function fly(options = {}, { until = "landing" } = {}) {
       }
     }
     const grow = Math.min(5, 0.9 * Math.pow(Math.max(err, 1e-10), -0.2));
+    if (draw) {                               // the drawn points within the step
+      const [span, end, slope] = hit === null ? [h, y1, f1] : [hit.tau, hit.y, f(hit.y)];
+      const m = Math.ceil(span / DRAW_STEP);
+      for (let j = 1; j < m; j++) {
+        const yj = between(y, f0, end, slope, span, j * span / m);
+        sample(t + j * span / m, yj, PHASES[phase].rates(r, yj[0]).thrust);
+      }
+    }
     if (hit === null) {
       t += h; y = y1;
       sample(t, y, derivative(r, phase, flying, onRail, y).thrust);
