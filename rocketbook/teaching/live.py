@@ -104,7 +104,9 @@ class Chart:
     """A live chart: a time series of the flight (``x`` "t" or "downrange", ``y`` "height"
     or "thrust", ``until`` "landing" or "burnout"), or, with ``sweep`` = (option, values),
     the result ``y`` (e.g. "apex.height") of each value of that option, the controls'
-    choice marked (``mark``).  ``lines`` name :class:`Line` keys."""
+    choice marked (``mark``) and the highest point of its line too (``best``).  ``lines``
+    name :class:`Line` keys; with ``phases`` the controls' line of a time series is drawn
+    blue in the water phase and orange in the air pulse."""
 
     key: str
     y: str
@@ -113,10 +115,12 @@ class Chart:
     until: str = "landing"
     sweep: tuple | None = None
     mark: bool = True
+    phases: bool = False
+    best: bool = False
 
     def as_json(self) -> dict:
         out = dict(key=self.key, y=self.y, lines=list(self.lines), x=self.x,
-                   until=self.until, mark=self.mark)
+                   until=self.until, mark=self.mark, phases=self.phases, best=self.best)
         if self.sweep is not None:
             option, values = self.sweep
             out["sweep"] = dict(option=option, values=[float(v) for v in values])
@@ -165,9 +169,10 @@ def figure_html(figure: str, base: dict, opening: dict, controls, results, chart
 
 def designer_charts(fills) -> tuple:
     """Chapter 17's three panels: thrust and height against time, apex against fill."""
-    return (Chart("thrust", "thrust", ("now", "opening"), until="burnout"),
+    return (Chart("thrust", "thrust", ("now", "opening"), until="burnout", phases=True),
             Chart("height", "height", ("now", "opening")),
-            Chart("apex", "apex.height", ("now", "opening"), sweep=("fill", fills)))
+            Chart("apex", "apex.height", ("now", "opening"), sweep=("fill", fills),
+                  best=True))
 
 
 def designer_fills(n_fills: int):

@@ -36,12 +36,21 @@ const OPENING = "#aaaaaa";
 
 // One chart: its lines, each a design (the controls', the opening one, or either with
 // some options set), drawn as a time series of the flight or as a sweep of one option.
+// With `phases`, the controls' line is drawn in two colours: the water, then the air.
+const WATER = "#1f77b4";
+const PULSE = "#ff7f0e";
+
 function makeChart(parent, spec, say, width) {
-  const lines = spec.lines.map((line, i) => ({
-    label: say(`line.${line.key}`, line.key),
-    stroke: line.opening ? OPENING : COLOURS[i % COLOURS.length],
-    width: line.opening ? 1.5 : 2, spanGaps: true,
-  }));
+  const lines = spec.lines.flatMap((line, i) => (spec.phases && !line.opening
+    ? [{ label: say("line.water", "water"), stroke: WATER, width: 2 },
+       { label: say("line.pulse", "air pulse"), stroke: PULSE, width: 2 }]
+    : [{ label: say(`line.${line.key}`, line.key),
+         stroke: line.opening ? OPENING : COLOURS[i % COLOURS.length],
+         width: line.opening ? 1.5 : 2, spanGaps: true }]));
+  if (spec.sweep && spec.best) {
+    lines.push({ label: say("line.best", "the best"), stroke: COLOURS[0], width: 0,
+                 points: { show: true, size: 11, width: 2, fill: "#ffffff" } });
+  }
   if (spec.sweep && spec.mark) {
     lines.push({ label: say("line.mark", "your choice"), stroke: "#000000", width: 0,
                  points: { show: true, size: 9, fill: "#000000" } });
@@ -61,15 +70,21 @@ function makeChart(parent, spec, say, width) {
   return new window.uPlot(opts, [[0, 1], ...lines.map(() => [null, null])], parent);
 }
 
-// The x-y data of a time-series chart from one flight.
-function seriesOf(f, spec) {
+// The x-y data of a time-series chart from one flight: [x, y], or with `split` [x, y of
+// the water phase, y of the air pulse] (the sample where the water ends in both).
+function seriesOf(f, spec, split) {
   const s = f.series;
   let end = s.t.length;
   if (spec.until === "burnout") {
     const k = s.phase.indexOf("coast");
     if (k >= 0) end = k + 1;
   }
-  return [s[spec.x].slice(0, end), s[spec.y].slice(0, end)];
+  const x = s[spec.x].slice(0, end), y = s[spec.y].slice(0, end);
+  if (!split) return [x, y];
+  const water = y.map((v, i) => (s.phase[i] === "water" ? v : null));
+  const air = phase => phase === "choked" || phase === "subsonic";
+  const pulse = y.map((v, i) => (air(s.phase[i]) || air(s.phase[i + 1]) ? v : null));
+  return [x, water, pulse];
 }
 
 function build(root) {
@@ -173,7 +188,7 @@ function build(root) {
       return;
     }
     delete root.dataset.error;
-    note.textContent = main.liftoff ? "" : say("note.pad", "the rocket stays on the pad");
+    note.textContent = main.notes.map(k => say(`note.${k}`, k)).join("  ");
     for (const { res, span } of shownResults) {
       const f = res.line ? flightOf(config.lines[res.line]) : main;
       const value = valueOf(f, res.key);
@@ -185,11 +200,17 @@ function build(root) {
     }
     config.charts.forEach((spec, n) => {
       if (!spec.sweep) {
-        made[n].setData(window.uPlot.join(spec.lines.map(l => seriesOf(flightOf(l), spec))));
+        made[n].setData(window.uPlot.join(spec.lines.map(
+          l => seriesOf(flightOf(l), spec, spec.phases && !l.opening))));
         return;
       }
       const xs = [...spec.sweep.values];
       const ys = spec.lines.map(l => [...sweep(spec, l, o)]);
+      if (spec.best) {                        // the highest point of the controls' line
+        const top = ys[0].reduce((k, v, i) => (v !== null && (k < 0 || v > ys[0][k]) ? i : k),
+                                 -1);
+        ys.push(ys[0].map((v, i) => (i === top ? v : null)));
+      }
       if (spec.mark) {
         // the chosen value itself, exactly, as one more x (kept in order)
         const at = o[spec.sweep.option];

@@ -6,8 +6,9 @@
 //
 // window.rocketbook.fly(options) takes WaterRocket's keyword names in SI units and
 // returns {liftoff, water_out, burnout, rail_exit, apex, landing}, each
-// {t, height, velocity (upward), downrange, speed} or null where it does not occur, and
-// the series it drew.  tests/test_live.py checks it against WaterRocket(**options).fly().
+// {t, height, velocity (upward), downrange, speed} or null where it does not occur, the
+// series it drew and its notes ("pad": it never lifts off; "jet_stops": the air is at
+// p_atm with water still on board).  tests/test_live.py checks it against WaterRocket(**options).fly().
 import * as wj from "./generated/water_jet.js";
 import * as ap from "./generated/air_pulse.js";
 import * as gj from "./generated/gas_jet.js";
@@ -384,7 +385,11 @@ export function fly(options = {}, { until = "landing", series: draw = true } = {
     record("apex", best.t, best.y);
     onRail = keep;
   }
-  return { ...events, series };
+  // what the model noticed, by key (the page says it in its own words)
+  const notes = [];
+  if (events.liftoff === null) notes.push("pad");
+  if (r.jet_stops) notes.push("jet_stops");
+  return { ...events, series, notes };
 }
 
 if (typeof window !== "undefined") {
