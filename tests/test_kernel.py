@@ -137,6 +137,7 @@ _book = runpy.run_path({conf!r})
 globals().update({{k: v for k, v in _book.items() if not k.startswith("__")}})
 nb_execution_cache_path = {cache!r}
 html_static_path = []
+html_favicon = None
 """
 
 
