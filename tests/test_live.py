@@ -239,3 +239,27 @@ def test_vendored_chart_library_is_as_fetched():
     for line in (folder / "SHA256SUMS").read_text().splitlines():
         digest, name = line.split()
         assert hashlib.sha256((folder / name).read_bytes()).hexdigest() == digest, name
+
+
+BAD = """
+async ([src, cases]) => {
+  const { fly } = await import(src);
+  return cases.map(c => {
+    try { fly(c); return "flew"; } catch (e) { return `${e.name}: ${e.message}`; }
+  });
+}
+"""
+
+
+def test_bad_options_are_refused_by_name(live_page):
+    """As WaterRocket does: a value out of range, or an option the page cannot fly, is a
+    RangeError naming it, before any step (never a NaN in a figure)."""
+    page, url, errors, outside = live_page
+    cases = [({"fill": 1.5}, "fill"), ({"p0": 5e4}, "p0"),
+             ({"drag_coefficient": -1}, "drag_coefficient"),
+             ({"launch_angle": 60}, "rail_length"), ({"nozzle_area": 1.0}, "nozzle_area"),
+             ({"inertial_head": True}, "inertial_head"), ({"air_pulse": 1}, "air_pulse"),
+             ({"p_atm": 0}, "p_atm")]
+    got = page.evaluate(BAD, [f"{url}/live/flight.js", [c for c, _ in cases]])
+    for (case, name), message in zip(cases, got):
+        assert message.startswith(f"RangeError: {name}"), (case, message)

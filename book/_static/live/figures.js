@@ -126,9 +126,10 @@ function build(root) {
   const charts = document.createElement("div");
   charts.className = "rb-live-charts";
   body.append(panel, results, note, charts);
+  // side by side in the page's column (up to three), each at least 200 px wide
   const across = Math.min(config.charts.length, 3);
-  const width = Math.max(260, Math.min(config.charts.length > 1 ? 340 : 620,
-                                       (body.clientWidth || 900) / across - 12));
+  const width = Math.max(200, Math.min(config.charts.length > 1 ? 340 : 620,
+                                       ((body.clientWidth || 900) - 4) / across - 12));
   const made = config.charts.map(spec => makeChart(charts, spec, say, width));
 
   const opening = { ...config.base, ...config.opening };
