@@ -122,3 +122,27 @@ def test_the_error_of_a_median_is_what_medians_scatter_by():
     median, se, z = stand.median_against([9.0, 10.0, 11.0], 8.0)
     assert median == 10.0 and se > 0 and z > 0          # the reference lies below
     assert np.isnan(stand.median_against([9.8], 9.8)[2])
+
+
+def test_each_scale_cause_reproduces_the_impulse_it_was_fitted_to():
+    """stand.scale_causes: C_v and the gauge's factor, fitted by root finding, give the
+    target window impulse when the model is flown again with them (on a holding stand and
+    a relaxing one), and each lowers the peak by a different law, so the three peaks
+    differ."""
+    import math
+
+    from rocketbook.measurements import stand
+
+    for tau in (math.inf, 0.28):
+        base = stand.static_firing(stand.standard_rocket())
+        nominal = stand.metrics(base.t, base.reading(tau))
+        target = 0.8 * nominal.impulse
+        cv, gauge, gain = stand.scale_causes(target, tau)
+        for options in (dict(velocity_coefficient=cv.value),
+                        dict(gauge_pressure=stand.STANDARD_TEST["gauge_pressure"]
+                             * gauge.value)):
+            again = stand.static_firing(stand.standard_rocket(**options))
+            impulse = stand.metrics(again.t, again.reading(tau)).impulse
+            assert abs(impulse / target - 1) < 2e-3, (tau, options)
+        assert gain.value == pytest.approx(0.8)
+        assert cv.peak < gauge.peak < gain.peak

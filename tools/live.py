@@ -39,8 +39,8 @@ def assemble(target: Path) -> Path:
     """Write ``target/live/``: the engine and page scripts, ``generated/`` (the generated
     modules, never a hand-kept copy of them) and ``defaults.js``; return it."""
     live = Path(target) / "live"
-    shutil.rmtree(live / "generated", ignore_errors=True)
-    shutil.copytree(SOURCE, live, dirs_exist_ok=True)
+    shutil.rmtree(live, ignore_errors=True)            # no file of an earlier build stays
+    shutil.copytree(SOURCE, live)
     (live / "generated").mkdir(parents=True)
     for path in sorted(GENERATED.glob("*.js")):
         shutil.copy2(path, live / "generated" / path.name)

@@ -286,3 +286,43 @@ def standard_rocket(gauge_pressure=None, water_mass=None, ambient_pressure=None,
                          **{**STAND_PHYSICS, **options})
     # the fill from the water's mass at the rocket's own water density
     return dataclasses.replace(rocket, fill=c["water_mass"] / rocket.rho / c["bottle_volume"])
+
+
+@dataclass(frozen=True)
+class ScaleCause:
+    """One cause that lowers a stand's reading, fitted to a measured window impulse
+    (:func:`scale_causes`): ``value`` is the fitted C_v, the true gauge pressure as a
+    fraction of the one read, or the stand's gain; ``peak`` the peak it then predicts."""
+
+    name: str
+    value: float
+    peak: float
+
+
+def scale_causes(target_impulse: float, tau: float, gauge_pressure=None,
+                 **rocket) -> tuple[ScaleCause, ...]:
+    """Chapter 13's three causes of a reading below the model's, each fitted so that the
+    model's window impulse on a stand of time constant ``tau`` (inf: a stand that holds)
+    equals ``target_impulse``, with the peak each then predicts: a velocity coefficient
+    (the peak goes as C_v², the impulse as C_v), a gauge that reads the pressure high (the
+    peak falls more than the impulse) and a gain of the stand (both alike).  ``rocket``
+    are :func:`standard_rocket`'s arguments; C_v and the gauge's factor are sought in
+    [0.5, 1]."""
+    from scipy.optimize import brentq
+
+    gauge = STANDARD_TEST["gauge_pressure"] if gauge_pressure is None else gauge_pressure
+
+    def reading(**options):
+        firing = static_firing(standard_rocket(**{"gauge_pressure": gauge, **rocket,
+                                                  **options}))
+        return metrics(firing.t, firing.reading(tau))
+
+    cv = brentq(lambda c: reading(velocity_coefficient=c).impulse - target_impulse,
+                0.5, 1.0, xtol=1e-4)
+    k = brentq(lambda f: reading(gauge_pressure=gauge * f).impulse - target_impulse,
+               0.5, 1.0, xtol=1e-4)
+    nominal = reading()
+    gain = target_impulse / nominal.impulse
+    return (ScaleCause("a velocity coefficient", cv, reading(velocity_coefficient=cv).peak),
+            ScaleCause("the gauge", k, reading(gauge_pressure=gauge * k).peak),
+            ScaleCause("the stand's gain", gain, gain * nominal.peak))

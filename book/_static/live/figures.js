@@ -183,8 +183,15 @@ function build(root) {
         if (!spec.sweep) spec.lines.forEach(flightOf);
       }
     } catch (e) {
-      note.textContent = e.message;
+      // a design the model refuses: say so in the page's words, and show no number or
+      // curve of the design before it as if it were this one's
+      note.textContent = say(`note.${e.key || "refused"}`, e.message);
       root.dataset.error = e.message;
+      for (const { res, span } of shownResults) {
+        span.dataset.value = "NaN";
+        span.textContent = `${say(res.line ? `${res.key}/${res.line}` : res.key, res.key)}: –`;
+      }
+      made.forEach(u => u.setData([[], ...u.series.slice(1).map(() => [])]));
       root.dataset.redraws = String(Number(root.dataset.redraws || 0) + 1);
       return;
     }

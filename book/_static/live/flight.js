@@ -1,8 +1,10 @@
 // The whole flight in the page: the rocket of chapters 8, 9 and 11 (the paper's water
 // phase, the air pulse, drag, a launch angle on a rail, the coast to the landing), flown
-// by time stepping.  Every physical rate comes from the generated JavaScript
-// (rocketbook/generated/*.js, the same verified expressions as the NumPy package); this
-// file only holds the state, the phases and their switches, and the integrator.
+// by time stepping.  The jet, the gas, the masses and the drag come from the generated
+// JavaScript (rocketbook/generated/*.js, the same verified expressions as the NumPy
+// package).  Written here, as in the Python model (rocketbook/models/whole/): the point
+// mass's equations of motion, the square-root variables of the phases and the excess
+// pressure that keeps the end of the air pulse free of rounding; and the integrator.
 //
 // window.rocketbook.fly(options) takes WaterRocket's keyword names in SI units and
 // returns {liftoff, water_out, burnout, rail_exit, apex, landing}, each
@@ -15,6 +17,7 @@ import * as gj from "./generated/gas_jet.js";
 import * as cb from "./generated/compressible_bernoulli.js";
 import * as dr from "./generated/drag.js";
 import * as rj from "./generated/real_jet.js";
+import * as gf from "./generated/gas_flight.js";
 import { DEFAULTS, GAS } from "./defaults.js";
 
 // The integrator's tolerance: Dormand-Prince 5(4) steps held to 1e-10 of each state's
@@ -88,14 +91,19 @@ export function prepare(options = {}) {
   r.rho_1 = ap.pulse_start_density({ ...pulse, P_0: o.p0, R: GAS.R, T_0: o.T0,
                                      m_0: GAS.molar_mass });
   r.P_choke = gj.choking_pressure({ P_A: o.p_atm, gamma: o.gamma });
-  // on the isentrope through (P_1, rho_1): the densities where it chokes and where it ends
-  r.rho_c = r.rho_1 * Math.pow(Math.min(r.P_choke / r.P_1, 1), 1 / o.gamma);
-  r.rho_b = r.rho_1 * Math.pow(Math.min(o.p_atm / r.P_1, 1), 1 / o.gamma);
+  // on the isentrope through (P_1, rho_1): the densities where it chokes and where it
+  // ends (rho_1 itself for a bottle already below either)
+  const pulse1 = { P_0: r.P_1, P_A: o.p_atm, gamma: o.gamma, rho_0: r.rho_1 };
+  r.rho_c = r.P_1 > r.P_choke ? gf.choke_end_density_consistent(pulse1) : r.rho_1;
+  r.rho_b = r.P_1 > o.p_atm
+    ? gf.burnout_density({ P_A: o.p_atm, P_c: r.P_1, gamma: o.gamma, rho_c: r.rho_1 })
+    : r.rho_1;
   return r;
 }
 
 // The rocket's mass in the air pulse: the bottle's air counts when air_mass is on.
-const airborne = (r, rho) => (r.air_mass ? r.dry_mass + rho * r.V_b : r.dry_mass);
+const airborne = (r, rho) => (r.air_mass
+  ? gf.rocket_mass({ M_0: r.dry_mass, V_0: r.V_b, rho }) : r.dry_mass);
 
 // The smallest |w| a rate is evaluated at: the rates of the square-root variables are
 // even in w, and their ratio to w is finite at w = 0, so this keeps 0/0 away exactly.
@@ -111,7 +119,8 @@ const PHASES = {
       const xdot = wj.surface_speed_near_stop({ P_A: r.p_atm, S: r.nozzle_area,
         S_1: r.bottle_area, gamma: r.gamma, rho: r.rho, x, d_e: a * a });
       const u = xdot * r.bottle_area / r.nozzle_area;        // the jet, by continuity
-      return { dq: -xdot / (2 * a), thrust: r.rho * r.nozzle_area * u * u,
+      return { dq: -xdot / (2 * a),
+               thrust: gf.momentum_thrust({ S: r.nozzle_area, rho_e: r.rho, v: u }),
                mass: rj.rocket_mass_with_air({ L: r.length, M_0: r.dry_mass,
                  S_1: r.bottle_area, m_a: r.m_air, rho: r.rho, x: r.x_e - w * w }) };
     },
@@ -122,7 +131,8 @@ const PHASES = {
     start: r => Math.log(r.rho_1),
     rates(r, l) {
       const rho = Math.exp(l);
-      const P = r.P_1 * Math.pow(rho / r.rho_1, r.gamma);
+      const P = gf.blowdown_pressure_choked_consistent({ P_0: r.P_1, gamma: r.gamma, rho,
+                                                         rho_0: r.rho_1 });
       const rate = gj.density_rate_choked({ P, S: r.nozzle_area, V_0: r.V_b,
                                             gamma: r.gamma, rho });
       return { dq: rate / rho, mass: airborne(r, rho),
@@ -357,9 +367,11 @@ export function fly(options = {}, { until = "landing", series: draw = true } = {
         // the coast carries what is left: the water of a stopped jet stays on board
         r.coast_mass = PHASES[phase].rates(r, y[0]).mass;
         if (flying && onRail) {               // as the Python model refuses it
-          throw new RangeError("rail_length is longer than the path of the powered " +
-                               "flight: the rocket would still be on its rail when the " +
-                               "thrust ends; this model needs a shorter rail");
+          const e = new RangeError("rail_length is longer than the path of the powered " +
+                                   "flight: the rocket would still be on its rail when " +
+                                   "the thrust ends; this model needs a shorter rail");
+          e.key = "rail";                     // what a page says in its own words
+          throw e;
         }
       }
       phase = next;

@@ -133,6 +133,35 @@ def stand_reads_the_lost_water():
 
 
 @check(MEASUREMENTS, "stand")
+def stand_scale_causes():
+    """Chapter 13: a holding stand's gap in impulse, fitted by each of three causes (a
+    velocity coefficient, a gauge reading high, the stand's gain) and each tested on that
+    year's peaks.  A cause whose peak falls in the measured range explains both numbers
+    (it is not thereby identified: any cause that scales every force alike passes as the
+    gain does); none that does leaves the gap unexplained."""
+    from rocketbook.measurements import stand
+
+    rows = []
+    where = link("13-thrust-stand", "A fitted coefficient, tested on another year")
+    for year, y in _stand_years().items():
+        if not np.isinf(y["tau"]):
+            continue
+        target = float(np.mean([m.impulse for m in y["measured"]]))
+        peaks = [m.peak for m in y["measured"]]
+        causes = stand.scale_causes(target, y["tau"])
+        meet = [c.name for c in causes if min(peaks) <= c.peak <= max(peaks)]
+        rows.append(row(
+            f"{year} (holding stand): three causes fitted to the mean window impulse, "
+            "each tested on the peak", "a cause's peak within the measured range",
+            "; ".join(f"{c.name} ({c.value:.3f}) {c.peak:.0f} N" for c in causes)
+            + f"; measured {min(peaks):.0f}–{max(peaks):.0f} N",
+            EXPLAINED if meet else UNEXPLAINED, where,
+            f"meets both: {' and '.join(meet)}; a uniform scale of every force (gain or "
+            "another) cannot be told apart" if meet else "no cause meets both"))
+    return rows
+
+
+@check(MEASUREMENTS, "stand")
 def ideal_stand_chapter7():
     """Chapter 7: the paper's model, read as an ideal stand, against the 2018 records'
     impulse; the difference is explained if the like-with-like comparison through the
