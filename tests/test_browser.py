@@ -238,5 +238,4 @@ def test_live_figures_fly_the_model(built_html, server, browser, name):
     to 1e-6 of the Python model (tests/test_live.py's check)."""
     from test_live import check_live_figures
 
-    times = check_live_figures(browser, f"{server}/{name}.html", {"p0": "gauge"})
-    assert times
+    check_live_figures(browser, f"{server}/{name}.html", {"p0": "gauge"})

@@ -151,4 +151,4 @@ def test_japanese_live_figures_fly_the_model(built_ja, browser, name):
     assert proc.returncode == 0, proc.stdout[-2000:]
     page = (html / f"{name}.html").read_text(encoding="utf-8")
     assert "ライブの図の言葉" in page                   # the words list is translated
-    assert check_live_figures(browser, (html / f"{name}.html").as_uri(), {"p0": "ゲージ"})
+    check_live_figures(browser, (html / f"{name}.html").as_uri(), {"p0": "ゲージ"})

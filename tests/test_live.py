@@ -10,12 +10,13 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook.teaching.live import designer_controls, gauge_pressure, water_fraction
+from rocketbook.teaching.live import (designer_controls, drag_coefficient, gauge_pressure,
+                                      launch_angle, water_fraction)
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tools"))
 
-DESIGNS = 60
+DESIGNS = 80
 RTOL = 1e-6
 # chapter 17's rocket: the paper's bottle with the air pulse and drag, on a 0.1 m rail
 BASE = dict(p_atm=1.0e5, bottle_area=0.0064, length=0.25, air_pulse=True,
@@ -58,17 +59,24 @@ def live_page(browser, tmp_path_factory):
         page.close()
 
 
+# the other live figures' rockets and controls (chapters 9 and 11, as their cells set
+# them from the chapters' parameters)
+CHAPTER_9 = (dict(p0=4.0e5, dry_mass=0.06), (drag_coefficient(1.0), water_fraction()))
+CHAPTER_11 = (dict(p0=4.0e5, fill=1 / 3, rail_length=0.5, air_pulse=True, air_mass=True),
+              (launch_angle(20.0, 80.0), drag_coefficient()))
+CHAPTER_2 = ({}, (gauge_pressure(1e5), water_fraction(0.02, 0.9)))
+
+
 def random_designs(n, seed=19):
-    """Designs across the live figures' controls: chapter 17's six, with and without the
-    air's mass on board, and the paper's model under chapter 2's two (the pressure and the
-    water fraction, every option off)."""
+    """Designs across the live figures' controls: chapter 17's six (with and without the
+    air's mass on board), and those of chapters 2 (the paper's model), 9 and 11."""
     rng = np.random.default_rng(seed)
     designs = []
     for k in range(n):
-        if k % 4 == 3:                               # the paper's model (chapter 2)
-            d = {c.option: c.to_si(rng.uniform(c.low, c.high))
-                 for c in (gauge_pressure(1e5), water_fraction(0.02, 0.9))}
-            designs.append(d)
+        if k % 4:                                    # chapters 2, 9 and 11 in turn
+            base, controls = (CHAPTER_2, CHAPTER_9, CHAPTER_11)[k % 4 - 1]
+            designs.append({**base, **{c.option: c.to_si(rng.uniform(c.low, c.high))
+                                       for c in controls}})
             continue
         d = dict(BASE, air_mass=bool(rng.random() < 0.5))
         for c in designer_controls(BASE["p_atm"]):
@@ -78,6 +86,13 @@ def random_designs(n, seed=19):
             d[c.option] = c.to_si(shown)
         designs.append(d)
     return designs
+
+
+def relative_error(have, want, scale):
+    """|have - want| relative to want, or to a thousandth of the flight's own scale of
+    that quantity where want is smaller (a velocity of 0 at the apex, a height of a
+    millimetre at a water-out on the pad)."""
+    return abs(have - want) / max(abs(want), 1e-3 * scale)
 
 
 def python_events(design):
@@ -101,22 +116,14 @@ def test_the_page_flies_the_python_model_to_1e_6(live_page):
             refused += 1
             continue
         assert "error" not in js, (js, design)
-        # each quantity relative to its scale in this flight: a time to the last event,
-        # a height to the highest, a velocity to the fastest (the apex's is 0), a
-        # distance to the farthest or, vertically, to the highest (1 m at least: a
-        # rocket that never leaves the pad has heights of 0)
-        present = [py[name] for name in EVENTS if py[name] is not None]
-        tallest = max([1.0] + [abs(e.height) for e in present])
-        scales = dict(t=max(e.t for e in present), height=tallest,
-                      velocity=max([1.0] + [e.speed for e in present]),
-                      downrange=max([tallest] + [abs(e.downrange) for e in present]))
+        scales = _scales(py)
         for name in EVENTS:
             assert (js[name] is None) == (py[name] is None), (name, design)
             if py[name] is None:
                 continue
             for field in FIELDS:
                 want, have = getattr(py[name], field), js[name][field]
-                err = abs(have - want) / scales[field]
+                err = relative_error(have, want, scales[field])
                 worst = max(worst, err)
                 compared += 1
                 assert err <= RTOL, (name, field, have, want, design)
@@ -129,6 +136,9 @@ def test_the_page_flies_the_python_model_to_1e_6(live_page):
 # --- the live figures in the built book (test_browser.py and test_japanese.py call this) ----
 
 def _scales(py):
+    """The flight's own scale of each quantity: a time to the last event, a height to the
+    highest, a velocity to the fastest, a distance to the farthest or, vertically, to the
+    highest (1 m at least: a rocket that never leaves the pad has heights of 0)."""
     present = [py[name] for name in EVENTS if py[name] is not None]
     tallest = max([1.0] + [abs(e.height) for e in present])
     return dict(t=max(e.t for e in present), height=tallest,
@@ -139,20 +149,54 @@ def _scales(py):
 MOVE = """(root, [option, value]) => {
     const input = root.querySelector(`input[data-option='${option}']`);
     input.value = String(value);
-    const t0 = performance.now();
-    root.rocketbookRedraw();                  // timed: one redraw
-    const ms = performance.now() - t0;
-    input.dispatchEvent(new Event('input'));  // and as a student's move does it
-    return ms;
+    input.dispatchEvent(new Event('input'));  // as a student's move does it
 }"""
+
+# what each chart of a figure draws, against what window.rocketbook.fly gives for the
+# design its line stands for: the 'now' line's values (a time series: every sample; a
+# sweep: every value of the swept option)
+CHARTS = """([root, design]) => {
+    const config = JSON.parse(root.querySelector("script[type='application/json']")
+      .textContent);
+    return config.charts.map((spec, n) => {
+      const u = root.rocketbookCharts[n];
+      const drawn = u.data.slice(1, spec.phases ? 3 : 2).flat()
+        .filter(v => v !== null && v !== undefined);
+      let want;
+      if (spec.sweep) {
+        want = spec.sweep.values.map(v => {
+          try {
+            const [event, field] = spec.y.split(".");
+            const f = window.rocketbook.fly({ ...design, [spec.sweep.option]: v });
+            return f[event][field];
+          } catch (e) { return null; }
+        }).filter(v => v !== null);
+      } else {
+        const f = window.rocketbook.fly(design);
+        let end = f.series.t.length;
+        if (spec.until === "burnout" && f.series.phase.indexOf("coast") >= 0) {
+          end = f.series.phase.indexOf("coast") + 1;
+        }
+        want = f.series[spec.y].slice(0, end);
+      }
+      return { key: spec.key, drawn: [...new Set(drawn)].sort((a, b) => a - b),
+               want: [...new Set(want)].sort((a, b) => a - b) };
+    });
+}"""
+
+# a design the model refuses (chapter 17's rocket at the bottom of its pressure and fill,
+# slanted: still on its rail when the thrust ends)
+REFUSED = dict(p0=0.2, fill=0.05, nozzle_area=8.0, dry_mass=135.0, launch_angle=50.0)
 
 
 def check_live_figures(browser, url, labels):
-    """Every live figure of the page at ``url``: its controls named by data-option (a
-    pressure stops at the safe gauge limit), each moved in turn; after every move each
-    shown result (data-value) is the Python model's for its line's design to 1e-6, and the
-    charts have changed.  ``labels`` maps options to a word their label must hold.  No
-    console error, no request outside the build.  Returns the redraw times [ms]."""
+    """Every live figure of the page at ``url``: its controls named by data-option and
+    labelled with the page's own words (``labels`` maps options to a word the label must
+    hold besides; a pressure stops at the safe gauge limit), each moved in turn; after
+    every move each shown result (data-value) is the Python model's for its line's design
+    to 1e-6 (or NaN, with the figure saying why, for a design the model refuses), and each
+    chart draws what fly() gives.  No console error, no request outside the build.
+    Returns the times of one redraw after each move [ms] (make bench measures them)."""
     from urllib.parse import urlsplit
 
     from rocketbook.teaching import safety
@@ -160,10 +204,12 @@ def check_live_figures(browser, url, labels):
 
     page = browser.new_page(viewport={"width": 1280, "height": 900})
     errors, outside = [], []
-    origin = "{0.scheme}://{0.netloc}".format(urlsplit(url))
+    parts = urlsplit(url)
+    build = (url[:url.rindex("/") + 1] if parts.scheme == "file"
+             else f"{parts.scheme}://{parts.netloc}/")
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-    page.on("request", lambda q: None if q.url.startswith(origin) else outside.append(q.url))
+    page.on("request", lambda q: None if q.url.startswith(build) else outside.append(q.url))
     flown = {}
 
     def model(design):
@@ -172,6 +218,11 @@ def check_live_figures(browser, url, labels):
             flown[key] = python_events(design)
         return flown[key]
 
+    def settle(n, count):
+        page.wait_for_function(
+            f"Number(document.querySelectorAll('.rb-live')[{n}].dataset.redraws)"
+            f" >= {count + 1}")
+
     try:
         page.goto(url, wait_until="load")
         page.wait_for_function("[...document.querySelectorAll('.rb-live')].length > 0 && "
@@ -179,7 +230,10 @@ def check_live_figures(browser, url, labels):
                                ".every(r => r.dataset.redraws)", timeout=30_000)
         static = page.query_selector_all(".tag_rb-static-figure .cell_output")
         assert all(s.evaluate("e => e.offsetParent") is None for s in static)
-        times, checked = [], 0
+        words = page.evaluate("""() => Object.fromEntries([...document.querySelectorAll(
+            '.rb-live-labels li')].map(li => [li.querySelector('code').textContent,
+            li.textContent]))""")
+        times, checked, refused = [], 0, 0
         for n, root in enumerate(page.query_selector_all(".rb-live")):
             config = root.evaluate("""r => JSON.parse(r.querySelector(
                 "script[type='application/json']").textContent)""")
@@ -189,13 +243,14 @@ def check_live_figures(browser, url, labels):
                 c.option for c in controls]
             for c, i in zip(controls, inputs):
                 label = i.evaluate("e => e.closest('label').textContent")
+                own = words[c.option].split(":", 1)[-1].split("：", 1)[-1].strip()
+                assert own and label.startswith(own), (label, own)
                 assert labels.get(c.option, "") in label, label
                 if c.option == "p0":
                     top = c.to_si(float(i.get_attribute("max"))) - config["base"]["p_atm"]
                     assert top == pytest.approx(safety.SAFE_GAUGE_PRESSURE)
-            charts = root.query_selector(".rb-live-charts")
-            before = charts.screenshot()
             opening = {**config["base"], **config["opening"]}
+            moves = []
             for k, (c, i) in enumerate(zip(controls, inputs)):
                 # a value on the slider's steps, away from where it stands
                 was = float(i.evaluate("e => e.value"))
@@ -203,15 +258,29 @@ def check_live_figures(browser, url, labels):
                     shown = c.low + round(fraction * (c.high - c.low) / c.step) * c.step
                     if abs(shown - was) > c.step / 2:
                         break
+                moves.append([(c.option, shown)])
+            if config["figure"] == "designer":
+                moves.append(list(REFUSED.items()))
+            for move in moves:
                 count = int(root.get_attribute("data-redraws"))
-                times.append(root.evaluate(MOVE, [c.option, shown]))
-                page.wait_for_function(
-                    f"Number(document.querySelectorAll('.rb-live')[{n}].dataset.redraws)"
-                    f" >= {count + 2}")
+                for option, shown in move:
+                    root.evaluate(MOVE, [option, shown])
+                settle(n, count)
+                times.append(root.evaluate("""r => { const t0 = performance.now();
+                    r.rocketbookRedraw(); return performance.now() - t0; }"""))
                 now = dict(config["base"])
                 for ctl, i in zip(controls, inputs):
                     now[ctl.option] = ctl.to_si(float(i.evaluate("e => e.value")))
-                for span in root.query_selector_all("[data-result]"):
+                spans = root.query_selector_all("[data-result]")
+                if "error" in model(now):             # refused: no number, a reason
+                    assert root.get_attribute("data-error"), move
+                    assert all(s.get_attribute("data-value") == "NaN" for s in spans)
+                    assert root.evaluate("r => r.querySelector('.rb-live-note')"
+                                         ".textContent.length") > 0
+                    refused += 1
+                    continue
+                assert root.get_attribute("data-error") is None, move
+                for span in spans:
                     line = config["lines"][span.get_attribute("data-line") or "now"]
                     design = {**(opening if line["opening"] else now), **(line["set"] or {})}
                     py = model(design)
@@ -219,13 +288,14 @@ def check_live_figures(browser, url, labels):
                     event, field = span.get_attribute("data-result").split(".")
                     want = getattr(py[event], field)
                     have = float(span.get_attribute("data-value"))
-                    assert abs(have - want) <= RTOL * _scales(py)[field], (
-                        config["figure"], c.option, line["key"], event, field, have, want)
+                    assert relative_error(have, want, _scales(py)[field]) <= RTOL, (
+                        config["figure"], move, line["key"], event, field, have, want)
                     checked += 1
-                after = charts.screenshot()
-                assert after != before, f"moving {c.option} left the charts as they were"
-                before = after
-            assert checked >= len(controls) * len(config["results"])
+                for chart in page.evaluate(CHARTS, [root, now]):
+                    assert chart["drawn"] and chart["drawn"] == chart["want"], chart["key"]
+            assert checked >= (len(moves) - refused) * len(config["results"])
+            if config["figure"] == "designer":
+                assert refused, "the refused design was flown"
         assert not errors and not outside, (errors, outside)
         return times
     finally:

@@ -81,9 +81,11 @@ function seriesOf(f, spec, split) {
   }
   const x = s[spec.x].slice(0, end), y = s[spec.y].slice(0, end);
   if (!split) return [x, y];
-  const water = y.map((v, i) => (s.phase[i] === "water" ? v : null));
+  // the first sample of the coast (thrust 0) ends the phase before it
+  const was = (i, test) => test(s.phase[i]) || (s.phase[i] === "coast" && test(s.phase[i - 1]));
   const air = phase => phase === "choked" || phase === "subsonic";
-  const pulse = y.map((v, i) => (air(s.phase[i]) || air(s.phase[i + 1]) ? v : null));
+  const water = y.map((v, i) => (was(i, ph => ph === "water") ? v : null));
+  const pulse = y.map((v, i) => (was(i, air) || air(s.phase[i + 1]) ? v : null));
   return [x, water, pulse];
 }
 
@@ -244,6 +246,7 @@ function build(root) {
     });
   }
   root.rocketbookRedraw = redraw;             // for the browser tests and make bench
+  root.rocketbookCharts = made;
   redraw();
   // a font still loading when the canvas first drew its labels: draw them again
   if (document.fonts) document.fonts.ready.then(() => made.forEach(u => u.redraw()));
