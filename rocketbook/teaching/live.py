@@ -92,11 +92,16 @@ class Result:
 @dataclass(frozen=True)
 class Line:
     """A line of a live chart: the design of the controls (``now``), the page's opening
-    design (``opening``), or either with some options set (``set``)."""
+    design (``opening``), or either with some options set (``set``).  A ``fixed`` line
+    does not follow the controls (every option a control sets is in ``set``, or it is
+    swept): flown once.  ``label`` names it where the page's words have no
+    ``line.<key>`` (a number and its unit, the same in every language)."""
 
     key: str
     opening: bool = False
     set: dict | None = None
+    fixed: bool = False
+    label: str | None = None
 
 
 @dataclass(frozen=True)

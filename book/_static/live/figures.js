@@ -44,7 +44,7 @@ function makeChart(parent, spec, say, width) {
   const lines = spec.lines.flatMap((line, i) => (spec.phases && !line.opening
     ? [{ label: say("line.water", "water"), stroke: WATER, width: 2 },
        { label: say("line.pulse", "air pulse"), stroke: PULSE, width: 2 }]
-    : [{ label: say(`line.${line.key}`, line.key),
+    : [{ label: say(`line.${line.key}`, line.label || line.key),
          stroke: line.opening ? OPENING : COLOURS[i % COLOURS.length],
          width: line.opening ? 1.5 : 2, spanGaps: true }]));
   if (spec.sweep && spec.best) {
@@ -161,7 +161,7 @@ function build(root) {
                        spec.y.startsWith("apex.") ? "apex" : "landing", false);
       return f ? valueOf(f, spec.y) : null;
     });
-    return line.opening ? flownOnce(`${spec.key}/${line.key}`, make) : make();
+    return line.opening || line.fixed ? flownOnce(`${spec.key}/${line.key}`, make) : make();
   }
 
   function redraw() {
@@ -172,7 +172,7 @@ function build(root) {
     const flights = {};
     const flightOf = line => {
       if (!(line.key in flights)) {
-        flights[line.key] = line.opening
+        flights[line.key] = line.opening || line.fixed
           ? flownOnce(`flight/${line.key}`, () => fly(designOf(line, o)))
           : fly(designOf(line, o));
       }
