@@ -65,15 +65,32 @@ def main() -> None:
             page = browser.new_page(viewport={"width": 1280, "height": 900})
             page.goto(f"{url}/designer.html")
             page.wait_for_selector(".rb-live[data-redraws]")
-            redraw = page.evaluate("""(n) => {
+            # one redraw timed to the end of the charts' drawing (uPlot commits its
+            # drawing after the call, in a microtask: the timer waits past it), at the
+            # opening design and at random designs across the controls
+            redraw = page.evaluate("""async ([n, seed]) => {
                 const root = document.querySelector('.rb-live');
-                const out = [];
+                const inputs = [...root.querySelectorAll('input[data-option]')];
+                let x = seed;
+                const random = () => (x = (x * 16807) % 2147483647) / 2147483647;
+                const time = async () => {
+                  const t0 = performance.now();
+                  root.rocketbookRedraw();
+                  await new Promise(r => setTimeout(r, 0));
+                  return performance.now() - t0;
+                };
+                const opening = [], random_designs = [];
+                for (let i = 0; i < n; i++) opening.push(await time());
                 for (let i = 0; i < n; i++) {
-                  const t0 = performance.now(); root.rocketbookRedraw();
-                  out.push(performance.now() - t0);
+                  for (const input of inputs) {
+                    const lo = Number(input.min), hi = Number(input.max);
+                    const step = Number(input.step);
+                    input.value = String(lo + Math.round(random() * (hi - lo) / step) * step);
+                  }
+                  random_designs.push(await time());
                 }
-                return out;
-            }""", REDRAWS)
+                return { opening, random_designs };
+            }""", [REDRAWS, 12345])
             one = page.evaluate("""([o, n]) => {
                 const out = [];
                 for (let i = 0; i < n; i++) {
@@ -90,9 +107,12 @@ def main() -> None:
         rocket.fly()
         py.append((time.perf_counter() - t0) * 1e3)
     med = statistics.median
-    print(f"live designer redraw (Chromium, {len(opening)} controls + "
-          f"{p['n_fills']} fills, charts): median {med(redraw):.1f} ms "
-          f"(target < 50 ms){'' if med(redraw) < 50 else '  NOT MET'}")
+    at_open, across = redraw["opening"], redraw["random_designs"]
+    worst = max(at_open + across)
+    print(f"live designer redraw, charts drawn (Chromium, {len(opening)} controls, "
+          f"{p['n_fills']} fills): median {med(at_open):.1f} ms at the opening design, "
+          f"{med(across):.1f} ms over {len(across)} random designs (slowest {worst:.1f} ms); "
+          f"target < 50 ms median: {'met' if max(med(at_open), med(across)) < 50 else 'NOT MET'}")
     print(f"live fly() of the opening design: median {med(one):.2f} ms in the page; "
           f"rb.WaterRocket(...).fly() in this run {med(py):.2f} ms "
           f"(ratio {med(py) / med(one):.1f}x)")
