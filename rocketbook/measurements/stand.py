@@ -30,6 +30,7 @@ BURN_FRACTION = 0.20     # burn time: the reading above 20 % of its peak
 WINDOW = (-0.02, 0.35)   # [s] from the start: the impulse window (every test's burn is in it)
 THRESHOLD = 2.0          # [N] chapter 7's "burning" threshold, kept for its impulse metric
 POST_BURN = 3.0          # [s] of record after the post-burn extreme used to fit the decay
+FIT_DELAY = 0.03         # [s] after the undershoot's lowest point, where that fit starts
 DRY_MASS = 1.0e5         # [kg] a bottle too heavy to lift: the whole flight stays on the pad
 
 
@@ -136,7 +137,7 @@ def fit_time_constant(test) -> StandFit:
     second = slice(pk, min(len(sm), pk + int(SAMPLE_RATE)))
     lowest = pk + int(np.argmin(sm[second]))
     if sm[lowest] - baseline < -THRESHOLD:         # undershoot: fit from its bottom
-        t1 = t[lowest] + 0.03
+        t1 = t[lowest] + FIT_DELAY
     else:                                           # no undershoot: after the burn window
         t1 = m.start + WINDOW[1] + 0.15
     w = (t >= t1) & (t <= t1 + POST_BURN)
