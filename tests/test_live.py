@@ -10,17 +10,24 @@ import numpy as np
 import pytest
 
 import rocketbook as rb
-from rocketbook.teaching.live import (designer_controls, drag_coefficient, gauge_pressure,
-                                      launch_angle, water_fraction)
+from rocketbook.teaching.live import (DESIGNER_PARAMETERS, designer_controls, designer_design,
+                                      drag_coefficient, gauge_pressure, launch_angle,
+                                      water_fraction)
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "tools"))
+import live  # noqa: E402  (tools/live.py)
 
 DESIGNS = 80
 RTOL = 1e-6
-# chapter 17's rocket: the paper's bottle with the air pulse and drag, on a 0.1 m rail
-BASE = dict(p_atm=1.0e5, bottle_area=0.0064, length=0.25, air_pulse=True,
-            frontal_area=0.0064, rail_length=0.1)
+BOOK = REPO / "book"
+# each live figure's rocket as its chapter's parameters cell sets it (chapter 17's: the
+# paper's bottle with the air pulse and drag, on a rail)
+_P17 = live.chapter_parameters(BOOK / "17-rocket-designer.ipynb")
+_P9 = live.chapter_parameters(BOOK / "09-drag-coast.ipynb")
+_P11 = live.chapter_parameters(BOOK / "11-distance.ipynb")
+_P2 = live.chapter_parameters(BOOK / "02-water-flight.ipynb")
+BASE = designer_design(**{k: _P17[k] for k in DESIGNER_PARAMETERS})[0]
 EVENTS = ("liftoff", "water_out", "burnout", "rail_exit", "apex", "landing")
 FIELDS = ("t", "height", "velocity", "downrange")
 
@@ -42,7 +49,6 @@ async ([src, designs]) => {
 @pytest.fixture(scope="module")
 def live_page(browser, tmp_path_factory):
     from chromium import serve
-    import live
 
     root = tmp_path_factory.mktemp("live")
     live.assemble(root)
@@ -61,10 +67,11 @@ def live_page(browser, tmp_path_factory):
 
 # the other live figures' rockets and controls (chapters 9 and 11, as their cells set
 # them from the chapters' parameters)
-CHAPTER_9 = (dict(p0=4.0e5, dry_mass=0.06), (drag_coefficient(1.0), water_fraction()))
-CHAPTER_11 = (dict(p0=4.0e5, fill=1 / 3, rail_length=0.5, air_pulse=True, air_mass=True),
-              (launch_angle(20.0, 80.0), drag_coefficient()))
-CHAPTER_2 = ({}, (gauge_pressure(1e5), water_fraction(0.02, 0.9)))
+CHAPTER_9 = (dict(p0=_P9["p0"], dry_mass=_P9["dry_mass"]),
+             (drag_coefficient(_P9["cd_max"]), water_fraction()))
+CHAPTER_11 = ({k: _P11[k] for k in ("p0", "fill", "rail_length", "air_pulse", "air_mass")},
+              (launch_angle(*_P11["angle_range"]), drag_coefficient()))
+CHAPTER_2 = ({}, (gauge_pressure(_P2["p_atm"]), water_fraction(*_P2["fig8_fill_range"])))
 
 
 def random_designs(n, seed=19):

@@ -3,18 +3,16 @@
 The designer's page is put together as the book does it (tools/live.py, the chapter's
 parameters cell, rocketbook.teaching.live), so no build of the book is needed; prints the
 median of one redraw (the six controls' flight and the apex-against-fill curve, the charts
-drawn) and of one flight, against the Python model's flight of the same design measured in
-the same run."""
+drawn) at the opening design and over random designs, and of one flight, against the
+Python model's flight of the same design measured in the same run."""
 from __future__ import annotations
 
-import json
+import shutil
 import statistics
 import sys
 import tempfile
 import time
 from pathlib import Path
-
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import live  # noqa: E402
@@ -25,36 +23,20 @@ CHAPTER = REPO / "book" / "17-rocket-designer.ipynb"
 REDRAWS = 21
 
 
-def chapter_parameters() -> dict:
-    """The names the chapter's parameters cell assigns (plain assignments only)."""
-    nb = json.loads(CHAPTER.read_text(encoding="utf-8"))
-    cell = next(c for c in nb["cells"] if "parameters" in c["metadata"].get("tags", ()))
-    names: dict = {}
-    exec("".join(cell["source"]), {}, names)
-    return names
-
-
 def main() -> None:
     import rocketbook as rb
     from rocketbook.teaching import live as controls
 
-    p = chapter_parameters()
-    base = dict(p_atm=p["p_atm"], bottle_area=p["bottle_area"], length=p["length"],
-                air_pulse=True, frontal_area=p["bottle_area"], rail_length=p["rail_length"])
-    opening = dict(p0=p["p0"], fill=p["fill"], nozzle_area=np.pi * p["nozzle_diameter"]**2 / 4,
-                   dry_mass=p["dry_mass"], drag_coefficient=p["drag_coefficient"],
-                   launch_angle=p["launch_angle"])
-    html = controls.figure_html("designer", base, opening,
-                                controls.designer_controls(p["p_atm"]),
-                                controls.DESIGNER_RESULTS,
-                                controls.designer_charts(controls.designer_fills(p["n_fills"])))
+    p = live.chapter_parameters(CHAPTER)
+    base, opening = controls.designer_design(
+        **{k: p[k] for k in controls.DESIGNER_PARAMETERS})
+    html = controls.designer_html(base, opening, controls.designer_fills(p["n_fills"]))
     from playwright.sync_api import sync_playwright
 
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         live.assemble(root / "_static")
         vendor = REPO / "book" / "_static" / "vendor"
-        import shutil
         shutil.copytree(vendor, root / "_static" / "vendor")
         (root / "designer.html").write_text(
             '<!doctype html><meta charset="utf-8"><link rel="icon" href="data:,">'

@@ -19,6 +19,16 @@ SOURCE = REPO / "book" / "_static" / "live"
 GENERATED = REPO / "rocketbook" / "generated"
 
 
+def chapter_parameters(notebook: Path) -> dict:
+    """The names a chapter's parameters cell assigns (plain assignments only): the values
+    its live figure starts from, for the benchmark and the tests."""
+    nb = json.loads(Path(notebook).read_text(encoding="utf-8"))
+    cell = next(c for c in nb["cells"] if "parameters" in c["metadata"].get("tags", ()))
+    names: dict = {}
+    exec("".join(cell["source"]), {}, names)
+    return names
+
+
 def defaults_js() -> str:
     """``defaults.js``: WaterRocket's defaults (the paper's case) and the air's constants,
     from the package, so the page flies the same rocket as ``rb.WaterRocket()``."""

@@ -83,15 +83,24 @@ class Function:
     doc: str
     lhs: str | None
 
-    def render(self) -> str:
+    def _parts(self):
+        """The argument names, and the expression in them with its common subexpressions
+        taken out: (names, temps, body), shared by the NumPy and the JavaScript code."""
         names = [identifier(a) for a in self.args]
         plain = dict(zip(self.args, (sp.Symbol(n) for n in names)))
-        expr = self.expr.xreplace(plain)
-        temps, (body,) = sp.cse(expr, symbols=sp.numbered_symbols("_c"), optimizations=None)
+        temps, (body,) = sp.cse(self.expr.xreplace(plain),
+                                symbols=sp.numbered_symbols("_c"), optimizations=None)
+        return names, temps, body
+
+    def _summary(self) -> str:
+        return self.doc.strip() or self.name.replace("_", " ").capitalize() + "."
+
+    def render(self) -> str:
+        names, temps, body = self._parts()
         printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
         # keyword-only: a call names every argument, so two of them cannot be swapped
         lines = [f"def {self.name}({', '.join(['*'] + names) if names else ''}):"]
-        doc = [self.doc.strip() or self.name.replace("_", " ").capitalize() + "."]
+        doc = [self._summary()]
         if self.eq:
             doc += ["", f"Paper eq. {self.eq}."]
         lhs = self.lhs or rf"\operatorname{{{self.name}}}"
@@ -109,13 +118,10 @@ class Function:
     def render_js(self) -> str:
         """The same function as an ES module export: one object of named fields, each
         checked to be a number (a misspelt or missing field would otherwise be NaN)."""
-        names = [identifier(a) for a in self.args]
-        plain = dict(zip(self.args, (sp.Symbol(n) for n in names)))
-        temps, (body,) = sp.cse(self.expr.xreplace(plain),
-                                symbols=sp.numbered_symbols("_c"), optimizations=None)
+        names, temps, body = self._parts()
         printer = JavascriptCodePrinter({"user_functions": _JS_FUNCTIONS,
                                          "allow_unknown_functions": False})
-        doc = (self.doc.strip() or self.name.replace("_", " ").capitalize() + ".").split()
+        doc = self._summary().split()
         if self.eq:
             doc += ["Paper", f"eq. {self.eq}."]
         text = " ".join(doc)

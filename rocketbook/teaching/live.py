@@ -185,3 +185,28 @@ def designer_fills(n_fills: int):
     import numpy as np
 
     return np.linspace(0.02, 0.8, n_fills)
+
+
+DESIGNER_PARAMETERS = ("p0", "fill", "nozzle_diameter", "dry_mass", "drag_coefficient",
+                       "launch_angle", "bottle_area", "length", "p_atm", "rail_length")
+"""The names of chapter 17's parameters cell that its live figure flies."""
+
+
+def designer_design(*, p0, fill, nozzle_diameter, dry_mass, drag_coefficient, launch_angle,
+                    bottle_area, length, p_atm, rail_length) -> tuple[dict, dict]:
+    """Chapter 17's rocket from its parameters cell, in ``WaterRocket``'s keywords:
+    (base, opening), the options kept fixed (the paper's bottle with the air pulse and
+    drag on its cross-section) and the controls' opening values."""
+    base = dict(p_atm=p_atm, bottle_area=bottle_area, length=length, air_pulse=True,
+                frontal_area=bottle_area, rail_length=rail_length)
+    opening = dict(p0=p0, fill=fill, nozzle_area=math.pi * nozzle_diameter**2 / 4,
+                   dry_mass=dry_mass, drag_coefficient=drag_coefficient,
+                   launch_angle=launch_angle)
+    return base, opening
+
+
+def designer_html(base: dict, opening: dict, fills) -> str:
+    """Chapter 17's live figure (:func:`figure_html` with its controls, results and
+    charts)."""
+    return figure_html("designer", base, opening, designer_controls(base["p_atm"]),
+                       DESIGNER_RESULTS, designer_charts(fills))

@@ -269,9 +269,10 @@ export function fly(options = {}, { until = "landing", series: draw = true } = {
   let onRail = r.rail > 0 && Number.isFinite(r.rail);
   let t = 0;
   let y = [PHASES.water.start(r), 0, 0, 0, r.th0, 0];
-  const upward = yy => yy[3] * (r.vertical || onRail ? r.sin0 : Math.sin(yy[4]));
-  const record = (name, tt, yy) => {
-    events[name] = { t: tt, height: yy[2], velocity: upward(yy), downrange: yy[1],
+  const upward = (yy, rail = onRail) =>
+    yy[3] * (r.vertical || rail ? r.sin0 : Math.sin(yy[4]));
+  const record = (name, tt, yy, rail = onRail) => {
+    events[name] = { t: tt, height: yy[2], velocity: upward(yy, rail), downrange: yy[1],
                      speed: Math.abs(yy[3]) };
   };
   const netForce = yy => {
@@ -392,10 +393,7 @@ export function fly(options = {}, { until = "landing", series: draw = true } = {
     events.apex = events.burnout;
   }
   if (best !== null) {
-    const keep = onRail;
-    onRail = best.onRail;
-    record("apex", best.t, best.y);
-    onRail = keep;
+    record("apex", best.t, best.y, best.onRail);
   }
   // what the model noticed, by key (the page says it in its own words)
   const notes = [];
